@@ -1,7 +1,14 @@
 # Helpers for cxform's own tests, examples, tools and benchmarks (never applied to users).
 
-# Warnings as errors, for the project's own targets only.
-set(CXFORM_WARNING_FLAGS -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror)
+# The project's own targets are warning-free on GCC 12, Clang 14 and Clang 19 with these flags.
+# Warnings become errors only where the project's developers are the audience: the development
+# presets and CI turn CXFORM_WERROR on; a user's build (the demo, Release, add_subdirectory) never
+# fails on a new compiler's new warning.
+option(CXFORM_WERROR "Treat warnings as errors in cxform's own targets (development presets, CI)" OFF)
+set(CXFORM_WARNING_FLAGS -Wall -Wextra -Wpedantic -Wconversion -Wshadow)
+if(CXFORM_WERROR)
+    list(APPEND CXFORM_WARNING_FLAGS -Werror)
+endif()
 add_library(cxform_warnings INTERFACE)
 target_compile_options(cxform_warnings INTERFACE ${CXFORM_WARNING_FLAGS})
 

@@ -20,9 +20,11 @@ if(NOT PROJECT_NAME)
     target_include_directories(cxform INTERFACE "${CXFORM_INCLUDE_DIR}")
     target_compile_features(cxform INTERFACE cxx_std_20)
     add_library(cxform::cxform ALIAS cxform)
+    # Warnings as errors only when asked (cxform's own check, tests/firmware, asks).
+    option(CXFORM_WERROR "Treat warnings as errors" OFF)
     add_library(cxform_warnings INTERFACE)
     target_compile_options(cxform_warnings INTERFACE
-        -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror)
+        -Wall -Wextra -Wpedantic -Wconversion -Wshadow $<$<BOOL:${CXFORM_WERROR}>:-Werror>)
 endif()
 
 add_library(cxform_firmware OBJECT firmware_tables.cpp firmware_runtime.cpp)

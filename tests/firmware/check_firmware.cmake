@@ -32,7 +32,7 @@ endfunction()
 # --- build ------------------------------------------------------------------------------------
 set(configure "${CMAKE_COMMAND}" -S "${SOURCE_DIR}/examples/firmware" -B "${BINARY_DIR}"
     -G "${GENERATOR}" "--toolchain" "${SOURCE_DIR}/cmake/toolchains/arm-none-eabi.cmake"
-    "-DCXFORM_ARM_CPU=${CPU}")
+    "-DCXFORM_ARM_CPU=${CPU}" -DCXFORM_WERROR=ON)
 if(MAKE_PROGRAM)
     list(APPEND configure "-DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM}")
 endif()

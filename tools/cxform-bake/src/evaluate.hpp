@@ -149,7 +149,14 @@ private:
         return buf;
     }
     static std::string vec_text(const cxform::vec<T, 3>& v) {
-        return "(" + num_text(v[0]) + ", " + num_text(v[1]) + ", " + num_text(v[2]) + ")";
+        // Appended to one string: `"(" + std::string(...)` inlined at -O3 trips GCC 12's false
+        // -Wrestrict inside std::string (GCC PR 105651).
+        std::string s = "(";
+        for (std::size_t i = 0; i < 3; ++i) {
+            s += num_text(v[i]);
+            s += i < 2 ? ", " : ")";
+        }
+        return s;
     }
     std::string source(const node& n) const {
         // The text of a call node, for suggestions: from its column to its matching ')'.
