@@ -21,3 +21,6 @@ foreach(header IN LISTS CXFORM_HEADERS)
     file(CONFIGURE OUTPUT "${tu}" CONTENT "#include <${rel}>\n#include <${rel}>\nint main() {}\n")
     cxform_add_static_test("${tu}" NAME "header.${rel}")
 endforeach()
+
+# Header hygiene cases (min/max macros, strict warnings, using namespace cxform with <cmath>).
+add_subdirectory(hygiene)

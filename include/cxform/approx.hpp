@@ -23,10 +23,10 @@ template <class T>
 constexpr std::int64_t ordered_bits(T x) noexcept {
     if constexpr (sizeof(T) == 4) {
         const auto b = std::bit_cast<std::int32_t>(x);
-        return b < 0 ? std::int64_t(std::numeric_limits<std::int32_t>::min()) - b : b;
+        return b < 0 ? std::int64_t((std::numeric_limits<std::int32_t>::min)()) - b : b;
     } else {
         const auto b = std::bit_cast<std::int64_t>(x);
-        return b < 0 ? std::numeric_limits<std::int64_t>::min() - b : b;
+        return b < 0 ? (std::numeric_limits<std::int64_t>::min)() - b : b;
     }
 }
 
@@ -35,12 +35,12 @@ constexpr std::int64_t ordered_bits(T x) noexcept {
 template <class T>
 constexpr T ulp_of(T x) noexcept {
     x = cxform::abs(x);
-    constexpr T min_normal = std::numeric_limits<T>::min();
+    constexpr T min_normal = (std::numeric_limits<T>::min)();
     constexpr T eps = std::numeric_limits<T>::epsilon();
     if (x < min_normal) return std::numeric_limits<T>::denorm_min();
     T p = T(1);  // largest power of two <= x
     while (p > x) p = p / T(2);
-    while (p <= std::numeric_limits<T>::max() / T(2) && p * T(2) <= x) p = p * T(2);
+    while (p <= (std::numeric_limits<T>::max)() / T(2) && p * T(2) <= x) p = p * T(2);
     return p * eps;
 }
 }  // namespace detail
@@ -50,7 +50,7 @@ constexpr T ulp_of(T x) noexcept {
 /// by measuring the gap in ulps of the larger magnitude (exact for |a−b| of a few ulps).
 template <ieee_floating T>
 [[nodiscard]] constexpr std::uint64_t ulp_distance(T a, T b) noexcept {
-    if (a != a || b != b) return std::numeric_limits<std::uint64_t>::max();
+    if (a != a || b != b) return (std::numeric_limits<std::uint64_t>::max)();
     if (a == b) return 0;
     if constexpr (sizeof(T) == 4 || sizeof(T) == 8) {
         // The difference of two ordered encodings can exceed INT64_MAX (opposite signs, both
@@ -61,10 +61,10 @@ template <ieee_floating T>
     } else {
         constexpr T inf = std::numeric_limits<T>::infinity();
         if (a == inf || a == -inf || b == inf || b == -inf)
-            return std::numeric_limits<std::uint64_t>::max();
+            return (std::numeric_limits<std::uint64_t>::max)();
         const T big = cxform::abs(a) > cxform::abs(b) ? cxform::abs(a) : cxform::abs(b);
         const T gap = cxform::abs(a - b) / detail::ulp_of(big);
-        if (!(gap < T(1e18))) return std::numeric_limits<std::uint64_t>::max();
+        if (!(gap < T(1e18))) return (std::numeric_limits<std::uint64_t>::max)();
         return static_cast<std::uint64_t>(gap + T(0.5));
     }
 }

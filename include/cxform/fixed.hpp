@@ -72,12 +72,12 @@ public:
     [[nodiscard]] constexpr Int raw() const noexcept { return raw_; }
 
     /// The largest value, (2^(bits−1) − 1) * 2^-FracBits (q15: 0x7FFF = 1 − 2^-15).
-    [[nodiscard]] static constexpr fixed max() noexcept {
-        return from_raw(std::numeric_limits<Int>::max());
+    [[nodiscard]] static constexpr fixed(max)() noexcept {
+        return from_raw((std::numeric_limits<Int>::max)());
     }
     /// The most negative value, −2^(bits−1) * 2^-FracBits (q15: 0x8000 = −1).
     [[nodiscard]] static constexpr fixed lowest() noexcept {
-        return from_raw(std::numeric_limits<Int>::min());
+        return from_raw((std::numeric_limits<Int>::min)());
     }
     /// One ulp, 2^-FracBits.
     [[nodiscard]] static constexpr fixed epsilon() noexcept { return from_raw(Int(1)); }
@@ -119,8 +119,8 @@ public:
 
     /// v clamped to Int's range (the SSAT instruction).
     [[nodiscard]] static constexpr Int saturate(std::int64_t v) noexcept {
-        constexpr std::int64_t hi = std::numeric_limits<Int>::max();
-        constexpr std::int64_t lo = std::numeric_limits<Int>::min();
+        constexpr std::int64_t hi = (std::numeric_limits<Int>::max)();
+        constexpr std::int64_t lo = (std::numeric_limits<Int>::min)();
         return static_cast<Int>(v > hi ? hi : v < lo ? lo : v);
     }
 
@@ -170,11 +170,11 @@ private:
         constexpr W scale = pow2<W>(FracBits);
         // The bounds scaled down by a power of two (exact), so that the comparisons come before
         // any arithmetic: ±inf and huge x saturate without overflowing.
-        constexpr W hi = (W(std::numeric_limits<Int>::max()) + W(0.5)) / scale;
-        constexpr W lo = (W(std::numeric_limits<Int>::min()) - W(0.5)) / scale;
+        constexpr W hi = (W((std::numeric_limits<Int>::max)()) + W(0.5)) / scale;
+        constexpr W lo = (W((std::numeric_limits<Int>::min)()) - W(0.5)) / scale;
         const W xw = static_cast<W>(x);  // exact, or x itself
-        if (xw >= hi) return std::numeric_limits<Int>::max();
-        if (xw <= lo) return std::numeric_limits<Int>::min();
+        if (xw >= hi) return (std::numeric_limits<Int>::max)();
+        if (xw <= lo) return (std::numeric_limits<Int>::min)();
         const W y = xw * scale;  // exact: a power of two, in range
         // Toward zero, then ties away from zero; t stays within Int because y is inside
         // (min − 1/2, max + 1/2), and the fraction y − t of a binary float is exact.
@@ -465,8 +465,8 @@ public:
     static constexpr int radix = 2;
     static constexpr int digits = std::numeric_limits<Int>::digits;
     static constexpr bool traps = false;
-    static constexpr T min() noexcept { return T::from_raw(Int(1)); }
-    static constexpr T max() noexcept { return T::max(); }
+    static constexpr T(min)() noexcept { return T::from_raw(Int(1)); }
+    static constexpr T(max)() noexcept { return (T::max)(); }
     static constexpr T lowest() noexcept { return T::lowest(); }
     static constexpr T epsilon() noexcept { return T::epsilon(); }
     static constexpr T round_error() noexcept { return T::epsilon(); }

@@ -71,10 +71,10 @@ template <ieee_floating T>
         return static_cast<T>(cxform::sqrt(static_cast<detail::eval_t<T>>(x)));
     } else {
         if (!(x > T(0))) return x == T(0) ? x : std::numeric_limits<T>::quiet_NaN();
-        if (!(x <= std::numeric_limits<T>::max())) return x;  // +inf
+        if (!(x <= (std::numeric_limits<T>::max)())) return x;  // +inf
         if constexpr (std::is_same_v<T, double>) {
             // Exponent games on the bits directly: few constexpr steps.
-            const bool sub = x < std::numeric_limits<double>::min();
+            const bool sub = x < (std::numeric_limits<double>::min)();
             const auto b = std::bit_cast<std::uint64_t>(sub ? x * 0x1p54 : x);
             const int e = static_cast<int>(b >> 52) - 1023 - (sub ? 54 : 0);
             const int k = (e >= 0 ? e : e - 1) / 2;  // floor(e / 2)

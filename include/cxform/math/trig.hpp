@@ -47,7 +47,7 @@ constexpr T tan_quadrant(int q, T hi, T lo) noexcept {
 
 template <class T>
 constexpr T sin_impl(T x) noexcept {
-    constexpr T max = std::numeric_limits<T>::max();
+    constexpr T max = (std::numeric_limits<T>::max)();
     if (!(x <= max && x >= -max)) return std::numeric_limits<T>::quiet_NaN();
     const T ax = x < T(0) ? -x : x;
     if (ax <= T(0.78539816339744830961L)) {
@@ -62,7 +62,7 @@ constexpr T sin_impl(T x) noexcept {
 
 template <class T>
 constexpr T cos_impl(T x) noexcept {
-    constexpr T max = std::numeric_limits<T>::max();
+    constexpr T max = (std::numeric_limits<T>::max)();
     if (!(x <= max && x >= -max)) return std::numeric_limits<T>::quiet_NaN();
     const T ax = x < T(0) ? -x : x;
     if (ax <= T(0.78539816339744830961L)) {
@@ -77,7 +77,7 @@ constexpr T cos_impl(T x) noexcept {
 
 template <class T>
 constexpr T tan_impl(T x) noexcept {
-    constexpr T max = std::numeric_limits<T>::max();
+    constexpr T max = (std::numeric_limits<T>::max)();
     if (!(x <= max && x >= -max)) return std::numeric_limits<T>::quiet_NaN();
     const T ax = x < T(0) ? -x : x;
     if (ax < trig_tiny<T>) return x;
@@ -89,7 +89,7 @@ constexpr T tan_impl(T x) noexcept {
 
 template <class T>
 constexpr sincos_result<T> sincos_impl(T x) noexcept {
-    constexpr T max = std::numeric_limits<T>::max();
+    constexpr T max = (std::numeric_limits<T>::max)();
     if (!(x <= max && x >= -max))
         return {std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::quiet_NaN()};
     const T ax = x < T(0) ? -x : x;

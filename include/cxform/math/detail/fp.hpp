@@ -125,7 +125,7 @@ template <class T>
     while (k > emax) {
         x = x * pow2<T>(emax);
         k -= emax;
-        if (!(x <= std::numeric_limits<T>::max() && x >= -std::numeric_limits<T>::max()))
+        if (!(x <= (std::numeric_limits<T>::max)() && x >= -(std::numeric_limits<T>::max)()))
             return x;  // already infinite or NaN: stop before inf * ... arithmetic
     }
     while (k < emin) {
@@ -147,7 +147,7 @@ template <class T>
         constexpr int mbits = digits<T> - 1;
         constexpr int bias = std::numeric_limits<T>::max_exponent - 1;
         int adjust = 0;
-        if (x < std::numeric_limits<T>::min()) {
+        if (x < (std::numeric_limits<T>::min)()) {
             x = x * pow2<T>(digits<T> + 1);
             adjust = digits<T> + 1;
         }
