@@ -21,7 +21,11 @@ add_custom_target(run_demo
     COMMENT "cxform-bake: a rotation, a scale and a translation baked into a C header")
 
 # --- libFuzzer target (Clang only): the parser, the evaluator and the OBJ reader -------------
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+# Debian's libFuzzer runtime is built for libstdc++: with -stdlib=libc++ it does not link.
+include(CheckCXXSourceCompiles)
+check_cxx_source_compiles("#include <version>\n#ifndef _LIBCPP_VERSION\n#error\n#endif\nint main() {}"
+    CXFORM_BAKE_LIBCXX)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND NOT CXFORM_BAKE_LIBCXX AND NOT CMAKE_CROSSCOMPILING)
     set(CXFORM_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
     add_executable(cxform_bake_fuzz fuzz/fuzz_bake.cpp src/expression.cpp src/obj.cpp src/core.cpp)
     target_include_directories(cxform_bake_fuzz PRIVATE src)
@@ -47,11 +51,15 @@ set(run_cli "${CMAKE_CURRENT_SOURCE_DIR}/tests/run_cli.cmake")
 set(inputs "${CMAKE_CURRENT_SOURCE_DIR}/tests/inputs")
 set(golden "${CMAKE_CURRENT_SOURCE_DIR}/tests/golden")
 set(example "rotation(axis(0.6, 0.8, 0), 30deg) * scale(2, 2, 1) * translation(1, 0, 0)")
+# A cross build runs the tool (and the test programs) through the emulator (qemu-user): a ;-list
+# passed whole in one quoted -D argument (escaped once more where it goes through a list).
+string(REPLACE ";" "\\;" emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+separate_arguments(cxx_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS}")
 
 # cxform_bake_test(<name> [RC n] [OUT regex] [ERR regex] [GOLDEN file] [STDIN file] [JSON] ARGS ...)
 function(cxform_bake_test name)
     cmake_parse_arguments(arg "JSON" "RC;OUT;ERR;GOLDEN;STDIN;OUTPUT" "ARGS" ${ARGN})
-    set(defs "-DTOOL=$<TARGET_FILE:cxform-bake>")
+    set(defs "-DTOOL=$<TARGET_FILE:cxform-bake>" "-DEMULATOR=${emulator}")
     string(REPLACE ";" "\\;" args "${arg_ARGS}")
     list(APPEND defs "-DARGS=${args}")
     foreach(k RC OUT ERR GOLDEN STDIN OUTPUT)
@@ -102,7 +110,7 @@ if(EXISTS /dev/full)
     cxform_bake_test(output_write_error RC 1 ERR "/dev/full: error: write failed" ARGS -o /dev/full "identity()")
 endif()
 cxform_bake_test(expression_from_stdin STDIN "${inputs}/expression.txt" ARGS -e - -t double
-    OUT "\\{-0x1p\\+0, 0x0p\\+0, 0x0p\\+0, 0x0p\\+0\\}")
+    OUT "\\{-0x1p\\+0 /\\* -1 \\*/, 0x0p\\+0 /\\* 0 \\*/, 0x0p\\+0 /\\* 0 \\*/, 0x0p\\+0 /\\* 0 \\*/\\}")
 cxform_bake_test(mesh_from_stdin STDIN "${inputs}/truncated.obj" RC 1
     ERR "<stdin>:2: error: 'v' needs 3 coordinates, found 2" ARGS --mesh - "identity()")
 
@@ -160,10 +168,10 @@ cxform_bake_test(obj_binary RC 1 ERR "binary\\.obj:2: error: control byte 0" ARG
 cxform_bake_test(obj_long_line RC 1 ERR "long_line\\.obj:1: error: line longer than 4096 bytes" ARGS --mesh "${inputs}/long_line.obj" "identity()")
 cxform_bake_test(obj_zero_normal RC 1 ERR "zero_normal\\.obj:1: error: the normal is zero" ARGS --mesh "${inputs}/zero_normal.obj" "identity()")
 cxform_bake_test(obj_homogeneous RC 1 ERR "homogeneous position with w = 0\\.5" ARGS --mesh "${inputs}/homogeneous_w.obj" "identity()")
-cxform_bake_test(obj_w_one OUT "\\{0x1p\\+0f, 0x1p\\+1f, 0x1\\.8p\\+1f\\},\n    \\{0x1p\\+2f"
+cxform_bake_test(obj_w_one OUT "\\{0x1p\\+0f /\\* 1 \\*/, 0x1p\\+1f /\\* 2 \\*/, 0x1\\.8p\\+1f /\\* 3 \\*/\\},\n    \\{0x1p\\+2f /\\* 4 \\*/"
     ARGS --mesh "${inputs}/w_one.obj" "identity()")
 # The whole field must be the number (strtod would stop early), and one leading '+' is valid OBJ.
-cxform_bake_test(obj_plus_sign OUT "\\{0x1p\\+0f, 0x1p\\+1f, 0x1\\.8p\\+1f\\}"
+cxform_bake_test(obj_plus_sign OUT "\\{0x1p\\+0f /\\* 1 \\*/, 0x1p\\+1f /\\* 2 \\*/, 0x1\\.8p\\+1f /\\* 3 \\*/\\}"
     ARGS --mesh "${inputs}/plus_sign.obj" "identity()")
 cxform_bake_test(obj_two_signs RC 1 ERR "two_signs\\.obj:1: error: malformed number '\\+-1'"
     ARGS --mesh "${inputs}/two_signs.obj" "identity()")
@@ -247,7 +255,8 @@ int main() {
 }
 ]=])
 add_test(NAME bake.c_header.same_bits_as_cpp
-    COMMAND "${CMAKE_COMMAND}" -DCXX=${CMAKE_CXX_COMPILER} "-DDIR=${verify_dir}"
+    COMMAND "${CMAKE_COMMAND}" -DCXX=${CMAKE_CXX_COMPILER} "-DCXX_FLAGS=${cxx_flags}" "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+            "-DDIR=${verify_dir}"
             "-DINCLUDE=${PROJECT_SOURCE_DIR}/include" -P "${CMAKE_CURRENT_SOURCE_DIR}/tests/compile_and_run.cmake")
 set_tests_properties(bake.c_header.same_bits_as_cpp PROPERTIES FIXTURES_REQUIRED bake_c_header LABELS "cli")
 find_program(CXFORM_C_COMPILER NAMES cc gcc clang)
@@ -271,3 +280,17 @@ if(TARGET cxform_bake_fuzz)
         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
     set_tests_properties(bake.fuzz.regressions bake.fuzz.bounded PROPERTIES LABELS "fuzz")
 endif()
+
+# --- unit tests of the tool's pieces -------------------------------------------------------------
+# The number reader, both ways: std::from_chars (where the library has it) and the strtof/strtod
+# path that libc++ 14 takes (CXFORM_BAKE_NO_FROM_CHARS).
+foreach(variant from_chars strtod)
+    add_executable(cxform_bake_parse_${variant} tests/unit/parse_number.cpp)
+    target_include_directories(cxform_bake_parse_${variant} PRIVATE src)
+    target_link_libraries(cxform_bake_parse_${variant} PRIVATE cxform::cxform cxform_warnings)
+    if(variant STREQUAL "strtod")
+        target_compile_definitions(cxform_bake_parse_${variant} PRIVATE CXFORM_BAKE_NO_FROM_CHARS)
+    endif()
+    add_test(NAME bake.unit.parse_number_${variant} COMMAND cxform_bake_parse_${variant})
+    set_tests_properties(bake.unit.parse_number_${variant} PROPERTIES LABELS "cli")
+endforeach()

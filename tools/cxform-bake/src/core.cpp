@@ -123,6 +123,7 @@ struct table {
     std::size_t rows = 0, cols = 0;
     std::vector<std::string> c;  // literal per entry (C and C++)
     std::vector<std::string> j;  // JSON number per entry
+    std::vector<std::string> d;  // floating types: the shortest decimal, for a C comment
 };
 
 template <class T>
@@ -162,6 +163,7 @@ template <class T>
 void push_float(table& t, T x) {
     t.c.push_back(hex_literal(x));
     t.j.push_back(json_number(x));
+    t.d.push_back(short_decimal(x));
 }
 
 struct result {
@@ -224,7 +226,7 @@ result compute(std::string_view expression, const mesh_input* mesh, std::string&
         }
     if (!mesh) return r;
     const obj_data obj = parse_obj(mesh->text, mesh->file);
-    table pos{"positions", obj.positions.size(), 3, {}, {}};
+    table pos{"positions", obj.positions.size(), 3, {}, {}, {}};
     for (std::size_t k = 0; k < obj.positions.size(); ++k) {
         const auto p = parse_obj_vec<T>(obj.positions[k], mesh->file, obj.position_lines[k]);
         const auto q = cxform::transform_point(cxform::point<T, 3>(p), ev.transform);
@@ -249,7 +251,7 @@ result compute(std::string_view expression, const mesh_input* mesh, std::string&
             throw e;
         }
         const auto nm = cxform::normal_matrix(ev.transform);
-        table nor{"normals", obj.normals.size(), 3, {}, {}};
+        table nor{"normals", obj.normals.size(), 3, {}, {}, {}};
         for (std::size_t k = 0; k < obj.normals.size(); ++k) {
             const std::size_t line = obj.normal_lines[k];
             const auto n = parse_obj_vec<T>(obj.normals[k], mesh->file, line);
@@ -284,7 +286,16 @@ std::string c_array(const std::string& type, const std::string& name, const tabl
     o += " = {\n";
     for (std::size_t i = 0; i < t.rows; ++i) {
         o += "    {";
-        for (std::size_t j = 0; j < t.cols; ++j) o += (j ? ", " : "") + t.c[i * t.cols + j];
+        for (std::size_t j = 0; j < t.cols; ++j) {
+            if (j) o += ", ";
+            o += t.c[i * t.cols + j];
+            if (!t.d.empty()) {
+                // The value in decimal beside the exact hex literal, for the reader.
+                o += " /* ";
+                o += t.d[i * t.cols + j];
+                o += " */";
+            }
+        }
         o += i + 1 < t.rows ? "},\n" : "}\n";
     }
     return o + "};\n";

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -50,40 +51,94 @@ std::string hex_literal(T x) {
     return s;
 }
 
+/// The shortest decimal text that reads back (strtof / strtod) as exactly x: for comments beside
+/// hex literals, so a person can read the value (`0x1.bb67aep-1f /* 0.8660254 */`).
+template <class T>
+std::string short_decimal(T x) {
+    char buf[64];
+    for (int p = 1; p <= (std::is_same_v<T, float> ? 9 : 17); ++p) {
+        std::snprintf(buf, sizeof buf, "%.*g", p, static_cast<double>(x));
+        const T back = std::is_same_v<T, float> ? static_cast<T>(std::strtof(buf, nullptr))
+                                                : static_cast<T>(std::strtod(buf, nullptr));
+        if (std::memcmp(&back, &x, sizeof x) == 0) break;
+    }
+    return buf;
+}
+
 /// The C++ spelling of the element type.
 template <class T>
 constexpr const char* type_name() noexcept {
     return std::is_same_v<T, float> ? "float" : "double";
 }
 
+/// True when [first, last) is a decimal number: digits, an optional fraction, an optional
+/// exponent, one optional leading sign (no hex, inf, nan, spaces).
+inline bool is_decimal_syntax(const char* first, const char* last) noexcept {
+    const char* p = first;
+    if (p != last && (*p == '+' || *p == '-')) ++p;
+    bool digits = false;
+    while (p != last && *p >= '0' && *p <= '9') ++p, digits = true;
+    if (p != last && *p == '.') {
+        ++p;
+        while (p != last && *p >= '0' && *p <= '9') ++p, digits = true;
+    }
+    if (!digits) return false;
+    if (p != last && (*p == 'e' || *p == 'E')) {
+        ++p;
+        if (p != last && (*p == '+' || *p == '-')) ++p;
+        if (p == last || !(*p >= '0' && *p <= '9')) return false;
+        while (p != last && *p >= '0' && *p <= '9') ++p;
+    }
+    return p == last;
+}
+
+/// What reading a decimal number gave.
+enum class read_status { ok, huge, malformed };
+
+/// Reads the decimal number [first, last) into x, correctly rounded to T (as a C++ compiler reads
+/// the literal). A result that underflows to a subnormal or zero is ok (and rounded correctly);
+/// one that overflows is `huge`. No sign is accepted here: the caller strips one '+'.
+template <class T>
+read_status read_decimal(const char* first, const char* last, T& x) {
+#if defined(__cpp_lib_to_chars) && !defined(CXFORM_BAKE_NO_FROM_CHARS)
+    const auto r = std::from_chars(first, last, x);
+    if (r.ec == std::errc() && r.ptr == last) return std::isfinite(x) ? read_status::ok : read_status::malformed;  // inf, nan
+    if (r.ec != std::errc::result_out_of_range) return read_status::malformed;
+    // from_chars reports an underflow to a subnormal or zero as out of range too: read tiny values
+    // with strtof/strtod (correctly rounded, like the compiler) below, reject the huge ones.
+#endif
+    // libc++ 14 (and other libraries without floating-point from_chars): strtof/strtod, correctly
+    // rounded on glibc and musl, read under the "C" locale (the tool never calls setlocale), and
+    // only after the syntax check, so strtod's extras (hex, inf, nan, spaces) never apply; the end
+    // pointer must reach the end of the field.
+    if (!is_decimal_syntax(first, last) || last - first >= 512) return read_status::malformed;
+    char buf[512];
+    const auto n = static_cast<std::size_t>(last - first);
+    std::memcpy(buf, first, n);
+    buf[n] = '\0';
+    char* end = nullptr;
+    const T t = std::is_same_v<T, float> ? static_cast<T>(std::strtof(buf, &end)) : static_cast<T>(std::strtod(buf, &end));
+    if (end != buf + n) return read_status::malformed;
+    if (!std::isfinite(t)) return read_status::huge;  // HUGE_VAL on overflow
+    x = t;
+    return read_status::ok;
+}
+
 /// Parses a decimal number the way a C++ compiler reads the literal (correctly rounded to T).
 /// Rejects what would not give a finite T.
 /// One leading '+' is accepted (OBJ writes `v +1 2 3`); the whole text must be the number.
 template <class T>
-T parse_number(const std::string& text, std::size_t column) {
-    // from_chars takes no '+'; a second sign after it ("+-1") stays malformed.
+T parse_number(std::string_view text, std::size_t column) {
+    // A second sign after the '+' ("+-1") stays malformed.
     const std::size_t skip = text.size() > 1 && text[0] == '+' && text[1] != '+' && text[1] != '-' ? 1 : 0;
-    const char* const first = text.c_str() + skip;
-    const char* const last = text.c_str() + text.size();
     T x{};
-    const auto r = std::from_chars(first, last, x);
-    if (r.ec == std::errc::result_out_of_range) {
-        // from_chars also reports a result that underflows to a subnormal or zero: accept tiny
-        // values, rounded directly to T (strtof/strtod, correctly rounded like the compiler's
-        // reading of the literal), and reject the huge ones. The whole text must be the number
-        // ("1e-999-5" is malformed, not 0).
-        char* end = nullptr;
-        const T t = std::is_same_v<T, float> ? static_cast<T>(std::strtof(first, &end))
-                                             : static_cast<T>(std::strtod(first, &end));
-        if (end != last) throw input_error("malformed number '" + text + "'", column);
-        if (std::isfinite(t) && std::abs(t) < T(1)) return t;
-        throw input_error("number " + text + " is out of range for " + type_name<T>(), column);
+    switch (read_decimal(text.data() + skip, text.data() + text.size(), x)) {
+        case read_status::ok: return x;
+        case read_status::huge:
+            throw input_error("number " + std::string(text) + " is out of range for " + type_name<T>(), column);
+        case read_status::malformed: break;
     }
-    if (r.ec != std::errc() || r.ptr != last)
-        throw input_error("malformed number '" + text + "'", column);
-    if (!std::isfinite(x))
-        throw input_error("number " + text + " is out of range for " + type_name<T>(), column);
-    return x;
+    throw input_error("malformed number '" + std::string(text) + "'", column);
 }
 
 /// The evaluated value of a (sub)expression.

@@ -1,5 +1,6 @@
 # Runs cxform-bake once and checks what it did. Variables:
 #   TOOL         the executable            ARGS      its arguments (a ;-list)
+#   EMULATOR     CMAKE_CROSSCOMPILING_EMULATOR (a ;-list, optional): the tool runs through it
 #   STDIN        file fed to standard input (optional)
 #   EXPECT_RC    expected exit status (default 0)
 #   EXPECT_OUT   regex standard output must match (optional)
@@ -10,7 +11,7 @@ set(extra)
 if(DEFINED STDIN)
     set(extra INPUT_FILE "${STDIN}")
 endif()
-execute_process(COMMAND "${TOOL}" ${ARGS} ${extra}
+execute_process(COMMAND ${EMULATOR} "${TOOL}" ${ARGS} ${extra}
     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT DEFINED EXPECT_RC)
     set(EXPECT_RC 0)

@@ -8,10 +8,10 @@
 #define CXFORM_BAKE_demo_transform_H
 
 static const float demo_transform[4][4] = {
-    {0x1.d41966p+0f, 0x1.0767a2p-3f, -0x1.99999ap-2f, 0x0p+0f},
-    {0x1.0767a2p-3f, 0x1.e74e48p+0f, 0x1.333334p-2f, 0x0p+0f},
-    {0x1.99999ap-1f, -0x1.333334p-1f, 0x1.bb67aep-1f, 0x0p+0f},
-    {0x1p+0f, 0x0p+0f, 0x0p+0f, 0x1p+0f}
+    {0x1.d41966p+0f /* 1.8285125 */, 0x1.0767a2p-3f /* 0.12861563 */, -0x1.99999ap-2f /* -0.4 */, 0x0p+0f /* 0 */},
+    {0x1.0767a2p-3f /* 0.12861563 */, 0x1.e74e48p+0f /* 1.9035382 */, 0x1.333334p-2f /* 0.3 */, 0x0p+0f /* 0 */},
+    {0x1.99999ap-1f /* 0.8 */, -0x1.333334p-1f /* -0.6 */, 0x1.bb67aep-1f /* 0.8660254 */, 0x0p+0f /* 0 */},
+    {0x1p+0f /* 1 */, 0x0p+0f /* 0 */, 0x0p+0f /* 0 */, 0x1p+0f /* 1 */}
 };
 
 #endif /* CXFORM_BAKE_demo_transform_H */
