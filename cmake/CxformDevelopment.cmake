@@ -12,17 +12,49 @@ endif()
 add_library(cxform_warnings INTERFACE)
 target_compile_options(cxform_warnings INTERFACE ${CXFORM_WARNING_FLAGS})
 
-if(NOT Boost_FOUND)
-    message(FATAL_ERROR "cxform's tests need Boost.Hana (Boost >= 1.74, header-only). "
-        "On Debian/Ubuntu: sudo apt-get install libboost-dev (or libboost1.81-dev).")
+# A folder that holds only links to the named host header folders: a cross build reaches the
+# header-only Boost and Catch2 through it without the host's /usr/include joining its compile
+# line (host C headers would leak into the target's; PITFALLS).
+function(cxform_header_farm out)
+    set(farm "${PROJECT_BINARY_DIR}/host-headers")
+    foreach(name IN LISTS ARGN)
+        find_path(CXFORM_HOST_${name}_DIR "${name}" PATHS /usr/include /usr/local/include
+                  NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH)
+        if(NOT CXFORM_HOST_${name}_DIR)
+            message(FATAL_ERROR "cxform: the host headers '${name}/' were not found")
+        endif()
+        file(MAKE_DIRECTORY "${farm}")
+        file(CREATE_LINK "${CXFORM_HOST_${name}_DIR}/${name}" "${farm}/${name}" SYMBOLIC)
+    endforeach()
+    set(${out} "${farm}" PARENT_SCOPE)
+endfunction()
+
+if(NOT Boost_FOUND AND CMAKE_CROSSCOMPILING)
+    # Boost.Hana is header-only: the host's copy serves any target.
+    cxform_header_farm(farm boost)
+    add_library(Boost::headers INTERFACE IMPORTED)
+    set_target_properties(Boost::headers PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${farm}")
+    target_link_libraries(cxform_hana INTERFACE Boost::headers)
+    set(Boost_FOUND TRUE)
 endif()
-get_target_property(CXFORM_BOOST_INCLUDE Boost::headers INTERFACE_INCLUDE_DIRECTORIES)
+# The tools need no Boost (the README's main job installs none); the tests, examples and
+# benchmarks use Hana.
+set(CXFORM_BOOST_INCLUDE "")
+if(Boost_FOUND)
+    get_target_property(CXFORM_BOOST_INCLUDE Boost::headers INTERFACE_INCLUDE_DIRECTORIES)
+elseif(CXFORM_BUILD_TESTS OR CXFORM_BUILD_EXAMPLES OR CXFORM_BUILD_BENCHMARKS)
+    message(FATAL_ERROR "cxform's tests, examples and benchmarks need Boost.Hana (Boost >= 1.74, "
+        "header-only). On Debian/Ubuntu: sudo apt-get install libboost-dev (or libboost1.81-dev); "
+        "or configure with -DCXFORM_BUILD_TESTS=OFF -DCXFORM_BUILD_EXAMPLES=OFF.")
+endif()
 
 # The compile line of a static test: the compiler the project was configured with, C++20, the
 # warning flags, cxform's headers and Boost's. A static test is a compilation (-fsyntax-only:
 # every static_assert and template instantiation is checked, nothing is generated), run by CTest.
+# CMAKE_CXX_FLAGS joins it, so a preset's -stdlib=libc++ (or a target flag) is in force here too.
+separate_arguments(cxform_cxx_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS}")
 set(CXFORM_STATIC_COMPILE
-    "${CMAKE_CXX_COMPILER}" -std=c++20 ${CXFORM_WARNING_FLAGS} -fsyntax-only
+    "${CMAKE_CXX_COMPILER}" ${cxform_cxx_flags} -std=c++20 ${CXFORM_WARNING_FLAGS} -fsyntax-only
     "-I${PROJECT_SOURCE_DIR}/include" "-I${PROJECT_SOURCE_DIR}/static_tests"
     "-I${PROJECT_SOURCE_DIR}/tests/support")
 foreach(dir IN LISTS CXFORM_BOOST_INCLUDE)
@@ -64,8 +96,22 @@ function(cxform_add_compile_fail_test file)
     set_tests_properties("fail.${stem}" PROPERTIES LABELS "compile-fail")
 endfunction()
 
-# Catch2, v3 preferred, v2 (Debian 12's 2.13) accepted.
+# Is the C++ library libc++? (Debian's Catch2 library is built for libstdc++ and does not link
+# with it; nor does the host's with a cross compiler.)
+include(CheckCXXSourceCompiles)
+check_cxx_source_compiles("#include <version>\n#ifndef _LIBCPP_VERSION\n#error\n#endif\nint main() {}"
+    CXFORM_STDLIB_IS_LIBCXX)
+
+# Catch2, v3 preferred, v2 (Debian 12's 2.13) accepted. With libc++ or a cross compiler, Catch2
+# v2's single header is used and its main compiled here, for the same C++ library and target.
 macro(cxform_find_catch2)
+    if(NOT TARGET Catch2::Catch2WithMain AND (CMAKE_CROSSCOMPILING OR CXFORM_STDLIB_IS_LIBCXX))
+        cxform_header_farm(cxform_catch2_farm catch2)
+        add_library(cxform_catch2_main STATIC "${PROJECT_SOURCE_DIR}/tests/support/catch_main.cpp")
+        target_include_directories(cxform_catch2_main SYSTEM PUBLIC "${cxform_catch2_farm}")
+        target_compile_features(cxform_catch2_main PUBLIC cxx_std_20)
+        add_library(Catch2::Catch2WithMain ALIAS cxform_catch2_main)
+    endif()
     if(NOT TARGET Catch2::Catch2WithMain)
         find_package(Catch2 3 CONFIG QUIET)
         if(NOT Catch2_FOUND)
@@ -81,3 +127,16 @@ endmacro()
 # Sanitizer flags for runtime test executables.
 set(CXFORM_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
     -fno-omit-frame-pointer)
+
+# Tests that run a built program from a `cmake -P` script pass it "${CXFORM_EMULATOR_ARG}"
+# (-DEMULATOR=<command line, space-separated>) and run it as
+#   separate_arguments(emulator UNIX_COMMAND "${EMULATOR}")
+#   execute_process(COMMAND ${emulator} <program> ...)
+# On a cross build that is CMAKE_CROSSCOMPILING_EMULATOR (qemu-user), else empty. (add_test with
+# a target as COMMAND gets the emulator from CMake itself.)
+list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " cxform_emulator_line)
+set(CXFORM_EMULATOR_ARG "-DEMULATOR=${cxform_emulator_line}")
+if(CMAKE_CROSSCOMPILING AND NOT CMAKE_CROSSCOMPILING_EMULATOR AND NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
+    message(WARNING "cxform: cross build without CMAKE_CROSSCOMPILING_EMULATOR: the tests that "
+        "run target programs will fail (Debian: apt-get install qemu-user)")
+endif()

@@ -12,7 +12,7 @@ if(CXFORM_BUILD_TESTS)
     add_test(NAME example.bake_mesh.object_check
         COMMAND "${CMAKE_COMMAND}" "-DOBJECT=$<TARGET_OBJECTS:cxform_bake_mesh_object>"
                 "-DRUNTIME=$<TARGET_FILE:cxform_bake_mesh_runtime>" "-DNM=${CMAKE_NM}"
-                "-DOBJDUMP=${CMAKE_OBJDUMP}" "-DOBJCOPY=${CMAKE_OBJCOPY}"
+                "-DOBJDUMP=${CMAKE_OBJDUMP}" "-DOBJCOPY=${CMAKE_OBJCOPY}" "${CXFORM_EMULATOR_ARG}"
                 -P "${CMAKE_CURRENT_SOURCE_DIR}/object_check.cmake")
     set_tests_properties(example.bake_mesh.runs example.bake_mesh.object_check PROPERTIES LABELS "example")
 endif()

@@ -31,8 +31,8 @@ add_library(cxform_firmware OBJECT firmware_tables.cpp firmware_runtime.cpp)
 target_link_libraries(cxform_firmware PRIVATE cxform::cxform cxform_warnings)
 set_target_properties(cxform_firmware PROPERTIES CXX_EXTENSIONS OFF)
 
-if(CMAKE_CROSSCOMPILING)
-    # The embedded recipe: size-optimised, one section per function and table (so the objects can
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND CMAKE_SYSTEM_PROCESSOR STREQUAL "arm")
+    # Bare-metal Arm only (arm-none-eabi.cmake), not any cross build. The embedded recipe: size-optimised, one section per function and table (so the objects can
     # be inspected per symbol and the linker can drop what is unused).
     target_compile_options(cxform_firmware PRIVATE -Os -fdata-sections -ffunction-sections)
     file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/objects.txt"

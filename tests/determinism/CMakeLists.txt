@@ -10,10 +10,16 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 else()
     set(cxform_fast_contract "-ffp-contract=fast")
 endif()
-set(cxform_determinism_variants
-    "O0|-O0"
-    "O2|-O2"
-    "haswell_fast|-O2 -march=haswell ${cxform_fast_contract}")
+# The FMA variant needs a target with FMA: -march=haswell on x86-64; AArch64 has it in the base
+# instruction set.
+set(cxform_determinism_variants "O0|-O0" "O2|-O2")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+    list(APPEND cxform_determinism_variants "haswell_fast|-O2 -march=haswell ${cxform_fast_contract}")
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
+    list(APPEND cxform_determinism_variants "fma_fast|-O2 ${cxform_fast_contract}")
+else()
+    message(STATUS "cxform: determinism FMA variant skipped: no FMA flag known for ${CMAKE_SYSTEM_PROCESSOR}")
+endif()
 foreach(variant IN LISTS cxform_determinism_variants)
     string(REPLACE "|" ";" parts "${variant}")
     list(GET parts 0 name)

@@ -1,6 +1,12 @@
 # Cross-build checks (issue 6): the firmware example built for Cortex-M4 (hard float) and
 # Cortex-M0 (soft float) with cmake/toolchains/arm-none-eabi.cmake, its objects inspected, and
 # every core header compiled freestanding. Registered only when arm-none-eabi-g++ is found.
+if(CMAKE_CROSSCOMPILING)
+    # The checks are cross builds started from the host, and compare with a host program's values.
+    message(STATUS "cxform: firmware cross-build checks run from host builds only (this one is a "
+        "cross build for ${CMAKE_SYSTEM_NAME}/${CMAKE_SYSTEM_PROCESSOR})")
+    return()
+endif()
 find_program(CXFORM_ARM_GXX arm-none-eabi-g++)
 if(NOT CXFORM_ARM_GXX)
     message(STATUS "cxform: arm-none-eabi-g++ not found, firmware cross-build checks skipped "
