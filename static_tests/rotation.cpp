@@ -59,7 +59,10 @@ static_assert(within_abs(rotation_x(10_deg) * rotation_x(20_deg), rotation_x(30_
 static_assert(rotation_z(90_deg) * rotation_z(90_deg) == rotation_z(180_deg));
 static_assert(within_abs(rotation(25_deg) * rotation(-25_deg), identity<double, 2>(), 4e-16));
 static_assert(within_abs(rotation(25_deg) * rotation(35_deg), rotation(60_deg), 4e-16));
-static_assert(is_rotation(rotation_y(degrees(77.0f))) && is_rotation(rotation(vec<long double, 3>{0, 0.6L, 0.8L}, degrees(1.0L))));
+static_assert(is_rotation(rotation_y(degrees(77.0f))));
+#if CXFORM_LONG_DOUBLE_MATH  // not yet on IEEE binary128 long double
+static_assert(is_rotation(rotation(vec<long double, 3>{0, 0.6L, 0.8L}, degrees(1.0L))));
+#endif
 // The axis is fixed; the angle between v and v' about the axis is θ.
 static_assert(within_abs(n * r, n, 4e-16));
 constexpr vec3d perp = cross(n, vec3d{0, 0, 1});
@@ -99,7 +102,9 @@ constexpr bool rotation_properties() {
 }
 static_assert(rotation_properties<float>());
 static_assert(rotation_properties<double>());
+#if CXFORM_LONG_DOUBLE_MATH  // not yet on IEEE binary128 long double
 static_assert(rotation_properties<long double>());
+#endif
 }  // namespace
 
 // Angles are typed: a bare number is not an angle, and a double angle does not silently narrow

@@ -133,10 +133,16 @@ struct suite<T, 3> {
     }
 };
 
+#if CXFORM_LONG_DOUBLE_MATH
 constexpr auto types = hana::tuple_t<float, double, long double>;
+constexpr std::size_t type_count = 3;
+#else  // not yet on IEEE binary128 long double
+constexpr auto types = hana::tuple_t<float, double>;
+constexpr std::size_t type_count = 2;
+#endif
 constexpr auto dimensions = hana::tuple_c<std::size_t, 2, 3>;
 constexpr auto cases = hana::cartesian_product(hana::make_tuple(types, dimensions));
-static_assert(hana::length(cases) == hana::size_c<6>);
+static_assert(hana::length(cases) == hana::size_c<type_count * 2>);
 
 // Each static_assert names the suite; the diagnostic's instantiation context names T and N.
 constexpr bool all_suites = [] {

@@ -13,8 +13,8 @@ using namespace cxform;
 using namespace cxform::literals;
 using cxform_test::opaque;
 
-TEMPLATE_TEST_CASE("angle: exact multiples of 90 degrees and 30 degrees", "[angle]", float, double,
-                   long double) {
+TEMPLATE_TEST_CASE("angle: exact multiples of 90 degrees and 30 degrees", "[angle]",
+                   CXFORM_TEST_MATH_TYPES) {
     using T = TestType;
     for (int k = -12; k <= 12; ++k) {
         const auto sc = sincos(degrees(opaque(T(90 * k))));
@@ -65,8 +65,8 @@ TEST_CASE("angle: units agree, and run time equals compile time", "[angle]") {
     CHECK((opaque(1.0) * 90_deg) == 0.25_turn);
 }
 
-TEMPLATE_TEST_CASE("angle: signed zeros of exact multiples follow sinPi/cosPi", "[angle]", float,
-                   double, long double) {
+TEMPLATE_TEST_CASE("angle: signed zeros of exact multiples follow sinPi/cosPi", "[angle]",
+                   CXFORM_TEST_MATH_TYPES) {
     using T = TestType;
     for (const T k : {T(0), T(1), T(2), T(-1), T(-2), T(7)}) {
         const T neg_zero = opaque(-T(0));

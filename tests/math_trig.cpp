@@ -30,7 +30,9 @@ constexpr std::array<T, N> all_at_compile_time(const ref<T> (&t)[N]) {
 }
 constexpr auto double_ct = all_at_compile_time(double_points);
 constexpr auto float_ct = all_at_compile_time(float_points);
+#if CXFORM_LONG_DOUBLE_MATH
 constexpr auto long_double_ct = all_at_compile_time(long_double_points);
+#endif
 
 template <class T>
 bool same_bits(T a, T b) {
@@ -53,10 +55,12 @@ void check_points(const ref<T> (&t)[N], const CT& ct) {
 TEST_CASE("math: MPFR reference points at run time, bit-identical to compile time", "[math]") {
     check_points(double_points, double_ct);
     check_points(float_points, float_ct);
+#if CXFORM_LONG_DOUBLE_MATH
     check_points(long_double_points, long_double_ct);
+#endif
 }
 
-TEMPLATE_TEST_CASE("math: special values at run time", "[math]", float, double, long double) {
+TEMPLATE_TEST_CASE("math: special values at run time", "[math]", CXFORM_TEST_MATH_TYPES) {
     using T = TestType;
     const T inf = opaque(std::numeric_limits<T>::infinity());
     const T nan = opaque(std::numeric_limits<T>::quiet_NaN());

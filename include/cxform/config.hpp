@@ -10,6 +10,16 @@
 #define CXFORM_VERSION_MINOR 1
 #define CXFORM_VERSION_PATCH 0
 
+/// 1 where cxform's scalar math (trig, inverse trig, sqrt, angles and the rotations built on them)
+/// supports long double: binary64 long double (Arm, MSVC) and x87 extended precision (x86). 0
+/// where long double is IEEE binary128 (AArch64 and RISC-V Linux): not implemented yet, a call
+/// stops with a static_assert that says so. float and double are supported everywhere.
+#if defined(__LDBL_MANT_DIG__) && __LDBL_MANT_DIG__ == 113
+#  define CXFORM_LONG_DOUBLE_MATH 0
+#else
+#  define CXFORM_LONG_DOUBLE_MATH 1
+#endif
+
 /// Run-time precondition checks (non-unit axis, singular inverse, ...). On by default unless
 /// NDEBUG is defined; define CXFORM_ENABLE_CHECKS to 0 or 1 to choose explicitly. In a constant
 /// expression a violated precondition is always a compile error, whatever this says.

@@ -80,13 +80,19 @@ int compare(const char* type, const std::array<row<T>, n>& ct) {
 
 constexpr auto float_table = table<float>();
 constexpr auto double_table = table<double>();
+#if CXFORM_LONG_DOUBLE_MATH
 constexpr auto long_double_table = table<long double>();
+#endif
 
 }  // namespace
 
 int main() {
-    const int bad = compare("float", float_table) + compare("double", double_table) +
-                    compare("long double", long_double_table);
+    int bad = compare("float", float_table) + compare("double", double_table);
+#if CXFORM_LONG_DOUBLE_MATH
+    bad += compare("long double", long_double_table);
+#else
+    std::printf("long double skipped: IEEE binary128, CXFORM_LONG_DOUBLE_MATH is 0\n");
+#endif
     std::printf("%d mismatches in %d x 12 x 3 values (%s)\n", bad, n, CXFORM_DETERMINISM_FLAGS);
     return bad == 0 ? 0 : 1;
 }

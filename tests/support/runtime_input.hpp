@@ -2,6 +2,16 @@
 // runs at run time even when the test's literals are constants.
 #pragma once
 
+#include <cxform/config.hpp>
+
+// The floating types whose scalar math the runtime tests exercise: long double only where
+// cxform's long double math exists (not yet on IEEE binary128 targets: CXFORM_LONG_DOUBLE_MATH).
+#if CXFORM_LONG_DOUBLE_MATH
+#  define CXFORM_TEST_MATH_TYPES float, double, long double
+#else
+#  define CXFORM_TEST_MATH_TYPES float, double
+#endif
+
 #include <cstdint>
 #include <random>
 
