@@ -14,6 +14,7 @@
 
 #include <boost/hana/integral_constant.hpp>
 
+#include <array>
 #include <type_traits>
 
 #include "support/counting.hpp"

@@ -10,6 +10,7 @@
 
 #include "../static_tests/data/math_reference.hpp"
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>

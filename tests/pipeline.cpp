@@ -13,6 +13,7 @@
 #include <cxform/scale.hpp>
 #include <cxform/shear.hpp>
 
+#include <array>
 #include <cmath>
 #include <random>
 
