@@ -272,7 +272,8 @@ template <std::floating_point T>
 template <std::floating_point T>
 [[nodiscard]] constexpr quat<T> pow(const quat<T>& q, const std::type_identity_t<T>& t) noexcept {
     CXFORM_EXPECTS(is_unit(q), quaternion_must_be_unit);
-    const T v = length(vector_part(q));
+    // |components| <= 1 + ε: the sum of squares can neither overflow nor lose the result.
+    const T v = cxform::sqrt(CXFORM_MUL(q.x, q.x) + CXFORM_MUL(q.y, q.y) + CXFORM_MUL(q.z, q.z));
     if (!(v > T(0))) return q;
     const auto sc = cxform::sincos(t * cxform::atan2(v, q.w));
     const T k = sc.sin / v;
@@ -324,8 +325,9 @@ template <std::floating_point T>
     const T u = T(1) - t;
     const quat<T> m{CXFORM_MUL(u, a.w) + CXFORM_MUL(t, bb.w), CXFORM_MUL(u, a.x) + CXFORM_MUL(t, bb.x),
                     CXFORM_MUL(u, a.y) + CXFORM_MUL(t, bb.y), CXFORM_MUL(u, a.z) + CXFORM_MUL(t, bb.z)};
-    const auto n = try_normalize(m);
-    return n ? *n : a;
+    // |m| ∈ [√½, 1] for unit a, b on the shorter arc: no range scaling needed.
+    const T len = cxform::sqrt(dot(m, m));
+    return {m.w / len, m.x / len, m.y / len, m.z / len};
 }
 
 // GCC 12's SLP vectorizer fuses packed products into FMAs despite __builtin_assoc_barrier (see
@@ -338,6 +340,21 @@ template <std::floating_point T>
 #endif
 
 namespace detail {
+// is_rotation(d) with the default tolerance, as a few long expressions (the loops of
+// is_orthogonal cost ~250 Clang constexpr steps; this ~10): entries screened by comparisons
+// first, then every entry of d dᵀ − I and det > 0.
+template <std::floating_point T>
+constexpr bool is_rotation3(const mat<T, 3, 3>& d) noexcept {
+    const vec<T, 3>&r0 = d.rows[0], &r1 = d.rows[1], &r2 = d.rows[2];
+    if (!(components_within_two(r0) && components_within_two(r1) && components_within_two(r2)))
+        return false;
+    constexpr T tol = orthogonal_tolerance<T, 3>;
+    const T e00 = dot(r0, r0) - T(1), e11 = dot(r1, r1) - T(1), e22 = dot(r2, r2) - T(1),
+            e01 = dot(r0, r1), e02 = dot(r0, r2), e12 = dot(r1, r2);
+    return abs_le(e00, tol) && abs_le(e11, tol) && abs_le(e22, tol) && abs_le(e01, tol) &&
+           abs_le(e02, tol) && abs_le(e12, tol) && T(0) < dot(r0, cross(r1, r2));
+}
+
 // The book's eq. 8.20 with every term divided by n = |q|²: 1 − 2(y² + z²)/n, 2(xy + wz)/n, ...
 // Dividing (rather than multiplying by 2/n) makes a quaternion whose non-zero components have
 // equal magnitude — the rounded quarter turns [√½, √½ x̂] and the like — give exact 0 and ±1:
@@ -418,8 +435,8 @@ template <std::floating_point T>
 template <square_matrix_like M>
     requires(M::row_count == 3 && std::floating_point<typename M::value_type>)
 [[nodiscard]] constexpr quat<typename M::value_type> to_quat(const M& m) noexcept {
-    const auto d = dense(m);
-    CXFORM_EXPECTS(is_rotation(d), matrix_must_be_rotation);
+    const mat<typename M::value_type, 3, 3> d = dense(m);
+    CXFORM_EXPECTS(detail::is_rotation3(d), matrix_must_be_rotation);
     return detail::matrix_to_quat(d);
 }
 
@@ -428,8 +445,8 @@ template <square_matrix_like M>
 template <square_matrix_like M>
     requires(M::row_count == 3 && std::floating_point<typename M::value_type>)
 [[nodiscard]] constexpr std::optional<quat<typename M::value_type>> try_to_quat(const M& m) noexcept {
-    const auto d = dense(m);
-    if (!is_rotation(d)) return std::nullopt;
+    const mat<typename M::value_type, 3, 3> d = dense(m);
+    if (!detail::is_rotation3(d)) return std::nullopt;
     return detail::matrix_to_quat(d);
 }
 
