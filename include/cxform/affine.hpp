@@ -113,7 +113,7 @@ template <scalar T, std::size_t N1>
     constexpr std::size_t N = N1 - 1;
     affine<T, N> a{};
     for (std::size_t i = 0; i < N1; ++i)
-        if (!(h.rows[i].elems[N] == T(i == N ? 1 : 0))) return std::nullopt;
+        if (!detail::exactly_equal(h.rows[i].elems[N], T(i == N ? 1 : 0))) return std::nullopt;
     for (std::size_t i = 0; i < N; ++i) {
         for (std::size_t j = 0; j < N; ++j) a.linear.rows[i].elems[j] = h.rows[i].elems[j];
         a.translation.elems[i] = h.rows[N].elems[i];

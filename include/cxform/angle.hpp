@@ -150,14 +150,14 @@ constexpr unit_reduced<W> reduce_in_unit(W v, angle_unit u) noexcept {
         q = r < W(-3) * eighth ? -2 : -1;
     }
     r = r - W(q) * quarter;
-    return {r, q & 3, u == angle_unit::degrees && (r == W(30) || r == W(-30))};
+    return {r, q & 3, u == angle_unit::degrees && (exactly_equal(r, W(30)) || exactly_equal(r, W(-30)))};
 }
 
 /// sin and cos of an angle in a degree or turn unit, reduced exactly first.
 template <class W>
 constexpr sincos_result<W> sincos_unit(W v, angle_unit u) noexcept {
     const unit_reduced<W> red = reduce_in_unit(v, u);
-    if (red.r == W(0)) {
+    if (exactly_equal(red.r, W(0))) {
         // Exact multiples of 90°, signed as IEEE 754's sinPi/cosPi: sin(±n·180°) = ±0 (so
         // sin(−0°) = −0 as Annex F wants of sin(−0)), cos(odd·90°) = +0.
         const W zero = cxform::copysign(W(0), v);
@@ -222,10 +222,10 @@ template <class W>
 constexpr W tan_unit(W v, angle_unit u) noexcept {
     const unit_reduced<W> red = reduce_in_unit(v, u);
     const W eighth = u == angle_unit::degrees ? W(45) : W(0.125);
-    if (red.r == W(0))  // sin/cos of the exact multiple: tan(±0°) = ±0, tan(±180°) = ∓0
+    if (exactly_equal(red.r, W(0)))  // sin/cos of the exact multiple: tan(±0°) = ±0, tan(±180°) = ∓0
         return (red.q & 1) ? std::numeric_limits<W>::quiet_NaN()
                            : (red.q == 0 ? cxform::copysign(W(0), v) : -cxform::copysign(W(0), v));
-    if (red.r == eighth || red.r == -eighth) {
+    if (exactly_equal(red.r, eighth) || exactly_equal(red.r, -eighth)) {
         const W one = red.r > W(0) ? W(1) : W(-1);
         return (red.q & 1) ? -one : one;
     }
@@ -301,7 +301,7 @@ constexpr angle<T>& operator-=(angle<T>& a, angle<T> b) noexcept { return a = a 
 template <ieee_floating T>
 [[nodiscard]] constexpr bool operator==(angle<T> a, angle<T> b) noexcept {
     const angle_unit u = detail::common_unit(a, b);
-    return detail::value_in(a, u) == detail::value_in(b, u);
+    return detail::exactly_equal(detail::value_in(a, u), detail::value_in(b, u));
 }
 template <ieee_floating T>
 [[nodiscard]] constexpr std::partial_ordering operator<=>(angle<T> a, angle<T> b) noexcept {

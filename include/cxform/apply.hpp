@@ -43,8 +43,8 @@ template <matrix_like M>
     for (std::size_t i = 0; i < M::row_count; ++i)
         for (std::size_t j = 0; j < M::col_count; ++j) {
             const T& x = d.rows[i].elems[j];
-            p.e[i][j] = x == T(0)                         ? entry::zero
-                        : (one_is_exact_v<T> && x == T(1)) ? entry::one
+            p.e[i][j] = detail::exactly_equal(x, T(0))                         ? entry::zero
+                        : (one_is_exact_v<T> && detail::exactly_equal(x, T(1))) ? entry::one
                                                            : entry::general;
         }
     return p;

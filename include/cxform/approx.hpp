@@ -50,8 +50,8 @@ constexpr T ulp_of(T x) noexcept {
 /// by measuring the gap in ulps of the larger magnitude (exact for |a−b| of a few ulps).
 template <ieee_floating T>
 [[nodiscard]] constexpr std::uint64_t ulp_distance(T a, T b) noexcept {
-    if (a != a || b != b) return (std::numeric_limits<std::uint64_t>::max)();
-    if (a == b) return 0;
+    if (is_nan(a) || is_nan(b)) return (std::numeric_limits<std::uint64_t>::max)();
+    if (detail::exactly_equal(a, b)) return 0;
     if constexpr (sizeof(T) == 4 || sizeof(T) == 8) {
         // The difference of two ordered encodings can exceed INT64_MAX (opposite signs, both
         // large): subtract in uint64, where it is exact (at most 2^64 - 2^53).
@@ -60,7 +60,8 @@ template <ieee_floating T>
         return ia > ib ? ua - ub : ub - ua;
     } else {
         constexpr T inf = std::numeric_limits<T>::infinity();
-        if (a == inf || a == -inf || b == inf || b == -inf)
+        if (detail::exactly_equal(a, inf) || detail::exactly_equal(a, -inf) ||
+            detail::exactly_equal(b, inf) || detail::exactly_equal(b, -inf))
             return (std::numeric_limits<std::uint64_t>::max)();
         const T big = cxform::abs(a) > cxform::abs(b) ? cxform::abs(a) : cxform::abs(b);
         const T gap = cxform::abs(a - b) / detail::ulp_of(big);
@@ -97,7 +98,7 @@ template <matrix_like A, matrix_like B>
 template <scalar T>
 [[nodiscard]] constexpr bool within_abs(const T& a, const T& b,
                                         const std::type_identity_t<T>& tolerance) noexcept {
-    if (a == b) return true;  // also equal infinities, whose difference would be NaN
+    if (detail::exactly_equal(a, b)) return true;  // also equal infinities, whose difference would be NaN
     if (!is_finite(a) || !is_finite(b)) return false;
     const T d = a < b ? b - a : a - b;
     return d <= tolerance;

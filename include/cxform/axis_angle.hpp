@@ -35,7 +35,7 @@ template <square_matrix_like M>
     const auto d = dense(m);
     const T y = d.rows[0].elems[1] - d.rows[1].elems[0];
     // sin θ = −0 (e.g. from 180°) would give −π: the half-open range (−π, π] wants +π.
-    return radians(cxform::atan2(y == T(0) ? T(0) : y, d.rows[0].elems[0] + d.rows[1].elems[1]));
+    return radians(cxform::atan2(detail::exactly_equal(y, T(0)) ? T(0) : y, d.rows[0].elems[0] + d.rows[1].elems[1]));
 }
 
 /// The axis and angle of a 3D rotation matrix in the book's row-vector convention, so that
@@ -97,7 +97,7 @@ template <square_matrix_like M>
         qz = -qz;
     }
     const T v2 = detail::mul(qx, qx) + detail::mul(qy, qy) + detail::mul(qz, qz);
-    if (v2 == T(0)) return {{T(0), T(0), T(1)}, radians(T(0))};  // NaN falls through: NaN out
+    if (detail::exactly_equal(v2, T(0))) return {{T(0), T(0), T(1)}, radians(T(0))};  // NaN falls through: NaN out
     const T v = cxform::sqrt(v2);
     // θ/2 = atan2(|q_v|, q_w) ∈ [0, π/2]: no cancellation anywhere in [0, π], and doubling is exact.
     return {{qx / v, qy / v, qz / v}, radians(T(2) * cxform::atan2(v, qw))};

@@ -156,7 +156,7 @@ private:
     }
     template <class F>
     static constexpr Int from_floating(F x) noexcept {
-        if (!(x == x)) {
+        if (is_nan(x)) {
             // Chosen behaviour for NaN: not a constant (compile error), 0 at run time.
             if (std::is_constant_evaluated()) ::cxform::violations::value_must_not_be_nan();
             return Int(0);

@@ -112,7 +112,7 @@ using normal3d = normal<double, 3>;
 template <scalar T, std::size_t N>
 [[nodiscard]] constexpr mat<T, N, N> normal_matrix(const mat<T, N, N>& l) noexcept {
     const T det = determinant(l);
-    CXFORM_EXPECTS(det != T(0), matrix_is_singular);
+    CXFORM_EXPECTS(!detail::exactly_equal(det, T(0)), matrix_is_singular);
     mat<T, N, N> c = transpose(detail::adjugate(l));  // cofactors: det · (L⁻¹)ᵀ
     if (det < T(0)) c = -c;
     return c;

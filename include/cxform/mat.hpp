@@ -322,18 +322,18 @@ try_inverse(const M& m) noexcept {
             const T a = detail::max_abs(row);
             if (a > largest) largest = a;
         }
-        if (largest == T(0)) return std::nullopt;
+        if (detail::exactly_equal(largest, T(0))) return std::nullopt;
         const int e = cxform::frexp(largest).exponent;
         for (auto& row : d.rows) row = detail::scale_by_pow2(row, -e);
         const T det = detail::det_dense(d);
-        if (!(det != T(0))) return std::nullopt;
+        if (detail::exactly_equal(det, T(0))) return std::nullopt;
         mat<T, N, N> r = detail::adjugate(d);
         const int det_exp = cxform::frexp(det).exponent;
         for (auto& row : r.rows)
             for (auto& x : row) {
                 // |x / det| < 2^(exp(x) - exp(det) + 1), and the result is that times 2^-e:
                 // both must stay finite.
-                const int q_exp = x != T(0) ? cxform::frexp(x).exponent - det_exp + 1 : 0;
+                const int q_exp = !detail::exactly_equal(x, T(0)) ? cxform::frexp(x).exponent - det_exp + 1 : 0;
                 constexpr int limit = std::numeric_limits<T>::max_exponent;
                 if (q_exp > limit || q_exp - e > limit) return std::nullopt;
             }
@@ -342,7 +342,7 @@ try_inverse(const M& m) noexcept {
         return r;
     } else {
         const T det = detail::det_dense(d);
-        if (!(det != T(0)) || !is_finite(det)) return std::nullopt;
+        if (detail::exactly_equal(det, T(0)) || !is_finite(det)) return std::nullopt;
         return detail::adjugate(d) / det;
     }
 }
@@ -357,7 +357,7 @@ template <square_matrix_like M>
     using T = typename M::value_type;
     const auto d = dense(m);
     const T det = detail::det_dense(d);
-    CXFORM_EXPECTS(det != T(0), matrix_is_singular);
+    CXFORM_EXPECTS(!detail::exactly_equal(det, T(0)), matrix_is_singular);
     return detail::adjugate(d) / det;
 }
 

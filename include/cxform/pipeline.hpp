@@ -163,8 +163,8 @@ template <square_matrix_like M>
         for (std::size_t j = 0; j < n; ++j) {
             const T& x = d.rows[i].elems[j];
             if (i == j) {
-                unit_diagonal = unit_diagonal && x == T(1);
-            } else if (!(x == T(0))) {
+                unit_diagonal = unit_diagonal && detail::exactly_equal(x, T(1));
+            } else if (!detail::exactly_equal(x, T(0))) {
                 diagonal = false;
                 one_row = one_row && (off_row == n || off_row == i);
                 off_row = i;

@@ -34,21 +34,42 @@ concept field_scalar = scalar<T> && !std::integral<T> && requires(const T a, con
 template <class T>
 concept ieee_floating = std::is_floating_point_v<T> && std::numeric_limits<T>::is_iec559;
 
+namespace detail {
+
+/// a == b, the language's ==: for floating point, IEEE equality (a NaN equals nothing, itself
+/// included; -0 == +0), no arithmetic, so it is usable on NaN and infinities in constant
+/// expressions. The one place cxform compares values for exact equality, where exactly that is
+/// meant (special values, exact zeros, exact results): -Wfloat-equal is silenced here and only
+/// here, so a user's `-Wfloat-equal -Werror` build stays clean.
+template <class T>
+[[nodiscard, gnu::always_inline]] constexpr bool exactly_equal(const T& a, const T& b) noexcept {
+#if defined(__GNUC__)
+#  pragma GCC diagnostic push
+#  pragma GCC diagnostic ignored "-Wfloat-equal"
+#endif
+    return a == b;
+#if defined(__GNUC__)
+#  pragma GCC diagnostic pop
+#endif
+}
+
+}  // namespace detail
+
 /// True when x is NaN. Comparison only: no arithmetic, so it is usable in constant expressions
 /// on NaN and infinities (which Clang's evaluator rejects as arithmetic results).
 template <scalar T>
 [[nodiscard]] constexpr bool is_nan(const T& x) noexcept {
-    return !(x == x);
+    return !detail::exactly_equal(x, x);
 }
 
 /// True when x is neither NaN nor infinite (always true for types without those values).
 template <scalar T>
 [[nodiscard]] constexpr bool is_finite(const T& x) noexcept {
     if constexpr (std::numeric_limits<T>::has_infinity) {
-        return x == x && x < std::numeric_limits<T>::infinity() &&
+        return detail::exactly_equal(x, x) && x < std::numeric_limits<T>::infinity() &&
                -std::numeric_limits<T>::infinity() < x;
     } else {
-        return x == x;
+        return detail::exactly_equal(x, x);
     }
 }
 

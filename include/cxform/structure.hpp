@@ -162,8 +162,8 @@ struct structured_mat {
             for (std::size_t j = 0; j < C; ++j) {
                 const T& x = m.rows[i].elems[j];
                 switch (P.e[i][j]) {
-                    case entry::zero: CXFORM_EXPECTS(x == T(0), entry_does_not_match_structure); break;
-                    case entry::one: CXFORM_EXPECTS(x == T(1), entry_does_not_match_structure); break;
+                    case entry::zero: CXFORM_EXPECTS(detail::exactly_equal(x, T(0)), entry_does_not_match_structure); break;
+                    case entry::one: CXFORM_EXPECTS(detail::exactly_equal(x, T(1)), entry_does_not_match_structure); break;
                     default: s.stored[map.index[i][j]] = x;
                 }
             }

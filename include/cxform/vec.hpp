@@ -44,8 +44,13 @@ struct vec {
     [[nodiscard]] constexpr const T* begin() const noexcept { return elems; }
     [[nodiscard]] constexpr const T* end() const noexcept { return elems + N; }
 
-    /// Exact component-wise equality (IEEE ==: NaN != NaN, -0 == +0).
-    friend constexpr bool operator==(const vec&, const vec&) noexcept = default;
+    /// Exact component-wise equality (IEEE ==: NaN != NaN, -0 == +0). Written out rather than
+    /// defaulted so that Clang's -Wfloat-equal does not flag this header for a user's v == w.
+    friend constexpr bool operator==(const vec& a, const vec& b) noexcept {
+        for (std::size_t i = 0; i < N; ++i)
+            if (!detail::exactly_equal(a.elems[i], b.elems[i])) return false;
+        return true;
+    }
 
     constexpr vec& operator+=(const vec& o) noexcept {
         for (std::size_t i = 0; i < N; ++i) elems[i] = elems[i] + o.elems[i];
@@ -180,7 +185,7 @@ constexpr int length_exponent(const vec<T, N>& v) noexcept {
         constexpr T big = cxform::ldexp(T(1), std::numeric_limits<T>::max_exponent / 2 - 2);
         constexpr T small = cxform::ldexp(T(1), std::numeric_limits<T>::min_exponent / 2);
         const T m = max_abs(v);
-        if (!is_finite(m) || m == T(0) || (m < big && !(m < small))) return 0;
+        if (!is_finite(m) || exactly_equal(m, T(0)) || (m < big && !(m < small))) return 0;
         return cxform::frexp(m).exponent;
     } else {
         return 0;

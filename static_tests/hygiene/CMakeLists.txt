@@ -4,3 +4,25 @@
 # min/max function-like macros (windows.h without NOMINMAX), before and after the standard headers.
 cxform_add_static_test("${CMAKE_CURRENT_SOURCE_DIR}/macros_before.cpp" NAME hygiene.macros_before)
 cxform_add_static_test("${CMAKE_CURRENT_SOURCE_DIR}/macros_after.cpp" NAME hygiene.macros_after)
+
+# The strict warning set a careful user's -Werror build turns on. Each named warning is an error
+# here whatever CXFORM_WERROR says (these tests exist to prove exactly that), and nothing else is.
+set(CXFORM_STRICT_WARNINGS float-equal old-style-cast double-promotion sign-conversion undef)
+set(strict_flags "")
+foreach(w IN LISTS CXFORM_STRICT_WARNINGS)
+    list(APPEND strict_flags "-W${w}" "-Werror=${w}")
+endforeach()
+# The umbrella, io and the Hana headers, with the whole API instantiated (use_everything.hpp) ...
+cxform_add_static_test("${CMAKE_CURRENT_SOURCE_DIR}/strict_warnings.cpp" NAME hygiene.strict_warnings
+    FLAGS ${strict_flags})
+# ... and every public header on its own.
+foreach(header IN LISTS CXFORM_HEADERS)
+    if(header MATCHES "/detail/")
+        continue()
+    endif()
+    string(REGEX REPLACE "^include/" "" rel "${header}")
+    string(MAKE_C_IDENTIFIER "${rel}" id)
+    set(tu "${CMAKE_CURRENT_BINARY_DIR}/strict/${id}.cpp")
+    file(CONFIGURE OUTPUT "${tu}" CONTENT "#include <${rel}>\nint main() {}\n")
+    cxform_add_static_test("${tu}" NAME "hygiene.strict.${rel}" FLAGS ${strict_flags})
+endforeach()

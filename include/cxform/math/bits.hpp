@@ -30,7 +30,7 @@ template <ieee_floating T>
 /// |x|, exact; abs(-0.0) = +0.0, abs(NaN) = NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T abs(T x) noexcept {
-    if (x != x) return std::numeric_limits<T>::quiet_NaN();
+    if (is_nan(x)) return std::numeric_limits<T>::quiet_NaN();
     return signbit(x) ? -x : x;
 }
 
@@ -44,7 +44,7 @@ template <ieee_floating T>
 /// x * 2^e, like std::ldexp: exact unless the result is subnormal or beyond the range.
 template <ieee_floating T>
 [[nodiscard]] constexpr T ldexp(T x, int e) noexcept {
-    if (x == T(0) || !is_finite(x)) return x;
+    if (detail::exactly_equal(x, T(0)) || !is_finite(x)) return x;
     using L = std::numeric_limits<T>;
     constexpr int cap = 2 * (L::max_exponent - L::min_exponent + L::digits);
     if (e > cap) e = cap;  // beyond any finite result: keeps the loop in scale2 short
@@ -67,7 +67,7 @@ struct frexp_result {
 /// zero, infinities and NaN give {x, 0}.
 template <ieee_floating T>
 [[nodiscard]] constexpr frexp_result<T> frexp(T x) noexcept {
-    if (x == T(0) || !is_finite(x)) return {x, 0};
+    if (detail::exactly_equal(x, T(0)) || !is_finite(x)) return {x, 0};
     const int e = detail::exponent_of(x) + 1;
     return {detail::scale2(x, -e), e};
 }
@@ -78,7 +78,7 @@ template <ieee_floating T>
     constexpr T big = detail::pow2<T>(std::numeric_limits<T>::digits - 1);
     if (!(x < big && x > -big)) return x;  // already integral, or inf/NaN
     const T t = static_cast<T>(static_cast<std::int64_t>(x));
-    return t == T(0) ? copysign(T(0), x) : t;
+    return detail::exactly_equal(t, T(0)) ? copysign(T(0), x) : t;
 }
 
 /// Largest integer <= x, exact; floor(-0.0) = -0.0.
@@ -92,7 +92,7 @@ template <ieee_floating T>
 template <ieee_floating T>
 [[nodiscard]] constexpr T ceil(T x) noexcept {
     const T t = trunc(x);
-    return t < x ? (t + T(1) == T(0) ? copysign(T(0), x) : t + T(1)) : t;
+    return t < x ? (detail::exactly_equal(t + T(1), T(0)) ? copysign(T(0), x) : t + T(1)) : t;
 }
 
 /// Nearest integer, halfway cases away from zero (like std::round), exact.
@@ -136,26 +136,28 @@ constexpr fmod_parts<T> fmod_core(T x, T y) noexcept {
 /// fmod(x, ±inf) = x; the result has x's sign (fmod(-0.0, y) = -0.0).
 template <ieee_floating T>
 [[nodiscard]] constexpr T fmod(T x, T y) noexcept {
-    if (x != x || y != y || y == T(0) || !is_finite(x)) return std::numeric_limits<T>::quiet_NaN();
-    if (!is_finite(y) || x == T(0)) return x;
+    if (is_nan(x) || is_nan(y) || detail::exactly_equal(y, T(0)) || !is_finite(x))
+        return std::numeric_limits<T>::quiet_NaN();
+    if (!is_finite(y) || detail::exactly_equal(x, T(0))) return x;
     const T r = detail::fmod_core(x, y).r;
-    return r == T(0) ? copysign(T(0), x) : r;
+    return detail::exactly_equal(r, T(0)) ? copysign(T(0), x) : r;
 }
 
 /// x - n*y with n = x/y rounded to nearest, ties to even, exact (IEEE remainder):
 /// |result| <= |y|/2. Same special values as fmod.
 template <ieee_floating T>
 [[nodiscard]] constexpr T remainder(T x, T y) noexcept {
-    if (x != x || y != y || y == T(0) || !is_finite(x)) return std::numeric_limits<T>::quiet_NaN();
-    if (!is_finite(y) || x == T(0)) return x;
+    if (is_nan(x) || is_nan(y) || detail::exactly_equal(y, T(0)) || !is_finite(x))
+        return std::numeric_limits<T>::quiet_NaN();
+    if (!is_finite(y) || detail::exactly_equal(x, T(0))) return x;
     const auto p = detail::fmod_core(x, y);
     const T ar = p.r < T(0) ? -p.r : p.r;
     const T ay = y < T(0) ? -y : y;
     // Compare 2|r| with |y| without overflow: |r| - (|y| - |r|) is exact enough in sign.
     const T d = ar - (ay - ar);
     T res = p.r;
-    if (d > T(0) || (d == T(0) && p.odd)) res = p.r < T(0) ? p.r + ay : p.r - ay;
-    return res == T(0) ? copysign(T(0), x) : res;
+    if (d > T(0) || (detail::exactly_equal(d, T(0)) && p.odd)) res = p.r < T(0) ? p.r + ay : p.r - ay;
+    return detail::exactly_equal(res, T(0)) ? copysign(T(0), x) : res;
 }
 
 }  // namespace cxform

@@ -92,7 +92,7 @@ inline constexpr T atan_tiny = digits<T> == 53 ? T(0x1p-27) : T(0x1p-33L);
 template <class T>
 constexpr T atan_impl(T x) noexcept {
     using C = trig_constants<T>;
-    if (x != x) return std::numeric_limits<T>::quiet_NaN();
+    if (is_nan(x)) return std::numeric_limits<T>::quiet_NaN();
     const T ax = x < T(0) ? -x : x;
     if (ax < atan_tiny<T>) return x;  // atan x = x - x^3/3 rounds to x
     T r;
@@ -112,17 +112,17 @@ template <class T>
 constexpr T atan2_impl(T y, T x) noexcept {
     using C = trig_constants<T>;
     constexpr T inf = std::numeric_limits<T>::infinity();
-    if (x != x || y != y) return std::numeric_limits<T>::quiet_NaN();
+    if (is_nan(x) || is_nan(y)) return std::numeric_limits<T>::quiet_NaN();
     const bool yneg = signbit(y), xneg = signbit(x);
     const T ay = yneg ? -y : y, ax = xneg ? -x : x;
     T r;
-    if (ay == T(0)) {
+    if (exactly_equal(ay, T(0))) {
         r = xneg ? C::pi_hi : T(0);  // atan2(±0, -0 or x < 0) = ±pi; (±0, +0 or x > 0) = ±0
-    } else if (ay == inf) {
-        r = ax == inf ? (xneg ? T(3) * C::pio4_hi : C::pio4_hi) : C::pio2_hi;
-    } else if (ax == inf) {
+    } else if (exactly_equal(ay, inf)) {
+        r = exactly_equal(ax, inf) ? (xneg ? T(3) * C::pio4_hi : C::pio4_hi) : C::pio2_hi;
+    } else if (exactly_equal(ax, inf)) {
         r = xneg ? C::pi_hi : T(0);
-    } else if (ax == T(0)) {
+    } else if (exactly_equal(ax, T(0))) {
         r = C::pio2_hi;
     } else {
         const int ey = detail::exponent_of(ay), ex = detail::exponent_of(ax);
@@ -148,7 +148,7 @@ constexpr T asin_impl(T x) noexcept {
     const T ax = x < T(0) ? -x : x;
     if (ax < atan_tiny<T>) return x;  // asin x = x + x^3/6 rounds to x
     T r;
-    if (ax == T(1)) {
+    if (exactly_equal(ax, T(1))) {
         r = C::pio2_hi;
     } else {
         const dd<T> a = atan_ratio(dd<T>{ax, T(0)}, sqrt_one_minus_square(ax));
@@ -163,8 +163,8 @@ constexpr T acos_impl(T x) noexcept {
     if (!(x >= T(-1) && x <= T(1))) return std::numeric_limits<T>::quiet_NaN();
     const T ax = x < T(0) ? -x : x;
     if (ax < atan_tiny<T>) return C::pio2_hi + (C::pio2_lo - x);
-    if (x == T(1)) return T(0);
-    if (x == T(-1)) return C::pi_hi;
+    if (exactly_equal(x, T(1))) return T(0);
+    if (exactly_equal(x, T(-1))) return C::pi_hi;
     dd<T> a = atan_ratio(sqrt_one_minus_square(ax), dd<T>{ax, T(0)});
     if (x < T(0)) a = pi_minus(a);
     return a.hi + a.lo;

@@ -70,7 +70,7 @@ template <ieee_floating T>
     if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
         return static_cast<T>(cxform::sqrt(static_cast<detail::eval_t<T>>(x)));
     } else {
-        if (!(x > T(0))) return x == T(0) ? x : std::numeric_limits<T>::quiet_NaN();
+        if (!(x > T(0))) return detail::exactly_equal(x, T(0)) ? x : std::numeric_limits<T>::quiet_NaN();
         if (!(x <= (std::numeric_limits<T>::max)())) return x;  // +inf
         if constexpr (std::is_same_v<T, double>) {
             // Exponent games on the bits directly: few constexpr steps.

@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "../../config.hpp"
+#include "../../scalar.hpp"
 
 // A product that no compiler may fuse with the addition it feeds. The kernels are long single
 // expressions (few Clang constexpr steps), so this is a macro, not a call: GCC's
@@ -131,7 +132,7 @@ template <class T>
     while (k < emin) {
         x = x * pow2<T>(emin);
         k -= emin;
-        if (x == T(0)) return x;
+        if (exactly_equal(x, T(0))) return x;
     }
     return x * pow2<T>(k);
 }
