@@ -1,8 +1,41 @@
-# cxform-bake: bakes a cxform transform expression (and an OBJ mesh) into C / C++ / JSON source.
+# cxform-bake: bakes a cxform transform expression (and an OBJ or glTF mesh) into C / C++ / JSON
+# source or binary data.
+
+# Header-only libraries from the host's packages (Debian: libcli11-dev). A cross build reaches
+# them through a folder holding only links to them, so the host's /usr/include never joins its
+# compile line (host C headers would leak in); a native build uses them where they are.
+function(cxform_bake_host_headers out)
+    set(dirs)
+    set(farm "${CMAKE_CURRENT_BINARY_DIR}/host-headers")
+    foreach(spec IN LISTS ARGN)  # spec: <entry in the include folder>=<file it must contain>=<package>
+        string(REPLACE "=" ";" spec "${spec}")
+        list(GET spec 0 entry)
+        list(GET spec 1 probe)
+        list(GET spec 2 package)
+        string(MAKE_C_IDENTIFIER "${entry}" id)
+        find_path(CXFORM_BAKE_${id}_DIR "${probe}" PATHS /usr/include /usr/local/include NO_CMAKE_FIND_ROOT_PATH)
+        if(NOT CXFORM_BAKE_${id}_DIR)
+            message(FATAL_ERROR "cxform-bake needs ${probe} (Debian/Ubuntu: sudo apt-get install ${package}; "
+                "or configure with -DCXFORM_BUILD_TOOLS=OFF)")
+        endif()
+        if(CMAKE_CROSSCOMPILING)
+            file(MAKE_DIRECTORY "${farm}")
+            file(CREATE_LINK "${CXFORM_BAKE_${id}_DIR}/${entry}" "${farm}/${entry}" SYMBOLIC)
+            list(APPEND dirs "${farm}")
+        elseif(NOT CXFORM_BAKE_${id}_DIR IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES)
+            list(APPEND dirs "${CXFORM_BAKE_${id}_DIR}")
+        endif()
+    endforeach()
+    list(REMOVE_DUPLICATES dirs)
+    set(${out} "${dirs}" PARENT_SCOPE)
+endfunction()
+cxform_bake_host_headers(cxform_bake_cli11 "CLI=CLI/CLI.hpp=libcli11-dev")
+
 add_library(cxform_bake_core STATIC src/expression.cpp src/obj.cpp src/core.cpp)
 target_include_directories(cxform_bake_core PUBLIC src)
 target_link_libraries(cxform_bake_core PUBLIC cxform::cxform PRIVATE cxform_warnings)
 add_executable(cxform-bake src/main.cpp)
+target_include_directories(cxform-bake SYSTEM PRIVATE ${cxform_bake_cli11})
 target_link_libraries(cxform-bake PRIVATE cxform_bake_core cxform_warnings)
 if(CXFORM_SANITIZE)
     foreach(t cxform_bake_core cxform-bake)
@@ -86,11 +119,12 @@ cxform_bake_test(unknown_option RC 2 ERR "unknown option '--frobnicate'" ARGS --
 cxform_bake_test(bad_type RC 2 ERR "unknown type 'half'" ARGS --type half "identity()")
 cxform_bake_test(bad_format RC 2 ERR "unknown format 'xml'" ARGS -f xml "identity()")
 cxform_bake_test(bad_name RC 2 ERR "'1abc' is not a C identifier" ARGS --name 1abc "identity()")
-cxform_bake_test(keyword_name RC 2 ERR "'float' is not a C identifier" ARGS --name float "identity()")
+cxform_bake_test(keyword_name RC 2 ERR "--name 'float' is a C or C\\+\\+ keyword" ARGS --name float "identity()")
+cxform_bake_test(keyword_name_int RC 2 ERR "--name 'int' is a C or C\\+\\+ keyword" ARGS --name int "identity()")
 # Names that would break the generated headers: more keywords, the library's namespaces, the
 # names <stdint.h> defines.
 foreach(n static_assert wchar_t co_await xor_eq)
-    cxform_bake_test(keyword_name_${n} RC 2 ERR "--name '${n}' is (not a C identifier|reserved)" ARGS --name ${n} "identity()")
+    cxform_bake_test(keyword_name_${n} RC 2 ERR "--name '${n}' is (a C or C\\+\\+ keyword|reserved)" ARGS --name ${n} "identity()")
 endforeach()
 foreach(n std cxform NULL EOF int16_t int32_t INT16_MAX a__b)
     cxform_bake_test(reserved_name_${n} RC 2 ERR "--name '${n}' is reserved" ARGS --name ${n} "identity()")
@@ -129,6 +163,30 @@ cxform_bake_test(golden_mesh_c GOLDEN "${golden}/cube_float.h"
 cxform_bake_test(golden_mesh_json JSON GOLDEN "${golden}/cube_double.json"
     ARGS -f json -t double -n cube --mesh "${inputs}/cube.obj" "scale(2, 1, 0.5) * rotation_y(90deg)")
 
+# Indexed meshes (OBJ faces: triangles, a quad split along its shorter diagonal, a pentagon as a
+# fan; v/vt/vn corners with negative indices; groups), both layouts. Checked by hand: R_z(90°)
+# maps (1, 0, 0) to (0, 1, 0), then z + 1; the tip's normal (0, 0.6, 0.8) becomes (-0.6, 0, 0.8).
+cxform_bake_test(golden_indexed_c GOLDEN "${golden}/indexed_float.h" ERR "cxform-bake: warning: .*1 face with more than 4 corners"
+    ARGS -n indexed --mesh "${inputs}/indexed.obj" "rotation_z(90deg) * translation(0, 0, 1)")
+cxform_bake_test(golden_indexed_interleaved_c GOLDEN "${golden}/indexed_interleaved_float.h"
+    ARGS -n indexed --layout interleaved --mesh "${inputs}/indexed.obj" "rotation_z(90deg) * translation(0, 0, 1)")
+cxform_bake_test(bad_layout RC 2 ERR "unknown layout 'aos'" ARGS --layout aos "identity()")
+cxform_bake_test(points_without_mesh RC 2 ERR "--points needs a --mesh" ARGS --points "identity()")
+cxform_bake_test(bin_without_output RC 2 ERR "give the header's path with -o" ARGS -f bin "identity()")
+cxform_bake_test(obj_empty RC 1 ERR "^cxform-bake: [^\n]*empty\\.obj: error: the mesh is empty" ARGS --mesh "${inputs}/empty.obj" "identity()")
+cxform_bake_test(obj_empty_points RC 1 ERR "empty\\.obj: error: the mesh is empty" ARGS --points --mesh "${inputs}/empty.obj" "identity()")
+cxform_bake_test(obj_no_faces RC 1 ERR "no_faces\\.obj: error: the mesh has no faces .*--points"
+    ARGS --mesh "${inputs}/no_faces.obj" "identity()")
+cxform_bake_test(obj_mixed_attributes RC 1
+    ERR "mixed_attributes\\.obj:6: error: face corner '1' has no uv, unlike the first face \\(line 5\\)"
+    ARGS --mesh "${inputs}/mixed_attributes.obj" "identity()")
+cxform_bake_test(obj_bad_index RC 1 ERR "bad_index\\.obj:4: error: face refers to position 4, but 3 are defined before this line"
+    ARGS --mesh "${inputs}/bad_index.obj" "identity()")
+cxform_bake_test(obj_zero_index RC 1 ERR "zero_index\\.obj:4: error: face index 0: OBJ indices start at 1"
+    ARGS --mesh "${inputs}/zero_index.obj" "identity()")
+cxform_bake_test(obj_short_face RC 1 ERR "short_face\\.obj:3: error: 'f' needs at least 3 corners, found 2"
+    ARGS --mesh "${inputs}/short_face.obj" "identity()")
+
 # Bad expressions: exit 1, a message, the expression and a caret under the offending column.
 cxform_bake_test(non_unit_axis RC 1
     ERR "1:10: error: rotation: the axis \\(1, 1, 0\\) is not unit length.*write normalize\\(axis\\(1, 1, 0\\)\\)\n  rotation\\(axis\\(1, 1, 0\\), 30deg\\)\n           \\^"
@@ -163,16 +221,16 @@ cxform_bake_test(obj_truncated RC 1 ERR "truncated\\.obj:2: error: 'v' needs 3 c
 cxform_bake_test(obj_nan RC 1 ERR "nan\\.obj:2: error: 'nan' is not a finite decimal number" ARGS --mesh "${inputs}/nan.obj" "identity()")
 cxform_bake_test(obj_huge RC 1 ERR "huge\\.obj:1: error: number 1e999 is out of range for float" ARGS --mesh "${inputs}/huge.obj" "identity()")
 cxform_bake_test(obj_overflow RC 1 ERR "overflow\\.obj:1: error: the transformed position is not finite"
-    ARGS --mesh "${inputs}/overflow.obj" "scale(10, 1, 1)")
+    ARGS --points --mesh "${inputs}/overflow.obj" "scale(10, 1, 1)")
 cxform_bake_test(obj_binary RC 1 ERR "binary\\.obj:2: error: control byte 0" ARGS --mesh "${inputs}/binary.obj" "identity()")
 cxform_bake_test(obj_long_line RC 1 ERR "long_line\\.obj:1: error: line longer than 4096 bytes" ARGS --mesh "${inputs}/long_line.obj" "identity()")
-cxform_bake_test(obj_zero_normal RC 1 ERR "zero_normal\\.obj:1: error: the normal is zero" ARGS --mesh "${inputs}/zero_normal.obj" "identity()")
+cxform_bake_test(obj_zero_normal RC 1 ERR "zero_normal\\.obj:4: error: the normal is zero" ARGS --mesh "${inputs}/zero_normal.obj" "identity()")
 cxform_bake_test(obj_homogeneous RC 1 ERR "homogeneous position with w = 0\\.5" ARGS --mesh "${inputs}/homogeneous_w.obj" "identity()")
 cxform_bake_test(obj_w_one OUT "\\{0x1p\\+0f /\\* 1 \\*/, 0x1p\\+1f /\\* 2 \\*/, 0x1\\.8p\\+1f /\\* 3 \\*/\\},\n    \\{0x1p\\+2f /\\* 4 \\*/"
-    ARGS --mesh "${inputs}/w_one.obj" "identity()")
+    ARGS --points --mesh "${inputs}/w_one.obj" "identity()")
 # The whole field must be the number (strtod would stop early), and one leading '+' is valid OBJ.
 cxform_bake_test(obj_plus_sign OUT "\\{0x1p\\+0f /\\* 1 \\*/, 0x1p\\+1f /\\* 2 \\*/, 0x1\\.8p\\+1f /\\* 3 \\*/\\}"
-    ARGS --mesh "${inputs}/plus_sign.obj" "identity()")
+    ARGS --points --mesh "${inputs}/plus_sign.obj" "identity()")
 cxform_bake_test(obj_two_signs RC 1 ERR "two_signs\\.obj:1: error: malformed number '\\+-1'"
     ARGS --mesh "${inputs}/two_signs.obj" "identity()")
 cxform_bake_test(obj_malformed_tiny RC 1 ERR "malformed_tiny\\.obj:1: error: malformed number '1e-999-5'"
@@ -181,7 +239,7 @@ cxform_bake_test(obj_malformed_w RC 1 ERR "malformed_w\\.obj:1: error: malformed
     ARGS --mesh "${inputs}/malformed_w.obj" "identity()")
 cxform_bake_test(obj_q15_out_of_range RC 1
     ERR "/q15_out_of_range\\.obj:2: error: the transformed position's y is 1\\.5, outside the fixed-point range"
-    ARGS -t q15 --mesh "${inputs}/q15_out_of_range.obj" "scale(0.5, 0.5, 0.5)")
+    ARGS -t q15 --points --mesh "${inputs}/q15_out_of_range.obj" "scale(0.5, 0.5, 0.5)")
 cxform_bake_test(obj_singular_with_normals RC 1 ERR "cube\\.obj:11: error: the transform is singular"
     ARGS --mesh "${inputs}/cube.obj" "projection_xy()")
 
@@ -214,6 +272,11 @@ cxform_bake_verify(cube_float --mesh "${inputs}/cube.obj"
     "rotation(normalize(axis(1, 1, 1)), 30deg) * scale(2, 1, 0.5) * translation(0, 1, 0)")
 cxform_bake_verify(cube_q15 -t q15 --mesh "${inputs}/cube.obj" "scale(0.5, 0.5, 0.5) * rotation_z(30deg)")
 cxform_bake_verify(cube_double -t double --mesh "${inputs}/cube.obj" "shear_yz(0.5, 0.25) * rotation_x(10deg)")
+cxform_bake_verify(indexed_float --mesh "${inputs}/indexed.obj"
+    "rotation(normalize(axis(1, 2, 2)), 40deg) * scale(2, 1, 0.5) * shear_xy(0.25, 0.5) * translation(1, 2, 3)")
+cxform_bake_verify(indexed_interleaved_double -t double --layout interleaved --mesh "${inputs}/indexed.obj"
+    "reflection(normalize(axis(1, 1, 0))) * scale(0.5, 3, 1.5)")
+cxform_bake_verify(indexed_q15 -t q15 --mesh "${inputs}/indexed.obj" "scale(0.25, 0.25, 0.25) * rotation_y(30deg)")
 # A symbol named like the check's own locals (-n transform, -n normal_matrix): the check must
 # still compare the baked data (named `::transform`), so a tampered header fails to compile.
 cxform_bake_verify(transform --mesh "${inputs}/cube.obj" "scale(2, 2, 1)")
@@ -251,6 +314,8 @@ int main() {
     int bad = std::memcmp(example_c, &h, sizeof example_c) != 0;
     bad |= std::memcmp(example_c_positions, example_cpp_positions.data(), sizeof example_c_positions) != 0;
     bad |= std::memcmp(example_c_normals, example_cpp_normals.data(), sizeof example_c_normals) != 0;
+    bad |= std::memcmp(example_c_uvs, example_cpp_uvs.data(), sizeof example_c_uvs) != 0;
+    bad |= std::memcmp(example_c_indices, example_cpp_indices.data(), sizeof example_c_indices) != 0;
     return bad;
 }
 ]=])

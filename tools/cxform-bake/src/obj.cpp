@@ -1,40 +1,74 @@
-// cxform-bake — OBJ vertex reader.
+// cxform-bake — streaming OBJ reader: one pass, a fixed read buffer, memory proportional to the
+// mesh (the lists, the deduplicated vertices and the index buffer; never the file's text).
 // Distributed under the Boost Software License, Version 1.0.
 #include "obj.hpp"
 
-#include <cstdlib>
+#include <cerrno>
+#include <cstring>
+#include <memory>
 
 #include "evaluate.hpp"  // parse_number (before any cxform header: it sets CXFORM_ASSERT_HANDLER)
 #include "expression.hpp"
 
 namespace cxform_bake {
+
+std::size_t memory_source::read(char* buf, std::size_t n) {
+    const std::size_t k = n < s_.size() ? n : s_.size();
+    std::memcpy(buf, s_.data(), k);
+    s_.remove_prefix(k);
+    return k;
+}
+
+std::size_t file_source::read(char* buf, std::size_t n) {
+    const std::size_t k = std::fread(buf, 1, n, f_);
+    if (k == 0 && std::ferror(f_)) {
+        input_error e(std::string("cannot read: ") + std::strerror(errno));
+        e.file = file_;
+        throw e;
+    }
+    return k;
+}
+
 namespace {
 
 [[noreturn]] void fail(const std::string& file, std::size_t line, const std::string& msg) {
     input_error e(msg);
     e.file = file;
-    e.line = line;
+    e.line = line == 0 ? 1 : line;
     throw e;
 }
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+constexpr bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
-std::vector<std::string_view> split(std::string_view s) {
-    std::vector<std::string_view> out;
+/// The fields of one statement, split in place (no allocation).
+struct fields {
+    static constexpr std::size_t max = 64;  // no statement we read has more fields
+    std::string_view f[max];
+    std::size_t n = 0;
+    bool more = false;  // the line had more than `max` fields
+};
+
+void split(std::string_view s, fields& out) {
+    out.n = 0;
+    out.more = false;
     std::size_t i = 0;
     while (i < s.size()) {
         while (i < s.size() && is_space(s[i])) ++i;
         const std::size_t b = i;
         while (i < s.size() && !is_space(s[i])) ++i;
-        if (i > b) out.push_back(s.substr(b, i - b));
-        if (out.size() > 64) break;  // no OBJ statement we read has more fields
+        if (i > b) {
+            if (out.n == fields::max) {
+                out.more = true;
+                return;
+            }
+            out.f[out.n++] = s.substr(b, i - b);
+        }
     }
-    return out;
 }
 
 bool looks_numeric(std::string_view t) {
-    // Decimal numbers only: digits, sign, point, exponent. Rejects nan/inf spellings and hex.
-    if (t.empty()) return false;
+    // Decimal numbers only: digits, sign, point, exponent. Rejects nan/inf spellings and hex with
+    // a message that says so (parse_number says "malformed" for the rest).
     bool digit = false;
     for (char c : t) {
         if (c >= '0' && c <= '9') {
@@ -46,64 +80,299 @@ bool looks_numeric(std::string_view t) {
     return digit;
 }
 
-}  // namespace
+/// Open-addressing map from a (v, vt, vn) triple to its vertex number.
+template <class Corner>
+class corner_map {
+public:
+    std::uint32_t find_or_add(const Corner& c, std::vector<Corner>& corners) {
+        if ((corners.size() + 1) * 2 > slots_.size()) grow(corners);
+        const std::size_t mask = slots_.size() - 1;
+        for (std::size_t i = hash(c) & mask;; i = (i + 1) & mask) {
+            const std::uint32_t s = slots_[i];
+            if (s == 0) {
+                corners.push_back(c);
+                slots_[i] = static_cast<std::uint32_t>(corners.size());
+                return s + static_cast<std::uint32_t>(corners.size()) - 1;
+            }
+            const Corner& o = corners[s - 1];
+            if (o.v == c.v && o.vt == c.vt && o.vn == c.vn) return s - 1;
+        }
+    }
 
-obj_data parse_obj(std::string_view text, const std::string& file) {
-    obj_data d;
-    std::size_t line_no = 0;
-    std::size_t pos = 0;
-    while (pos < text.size()) {
-        std::size_t end = text.find('\n', pos);
-        if (end == std::string_view::npos) end = text.size();
-        std::string_view line = text.substr(pos, end - pos);
-        pos = end + 1;
-        ++line_no;
-        if (line.size() > obj_max_line)
-            fail(file, line_no, "line longer than " + std::to_string(obj_max_line) + " bytes");
-        for (char c : line) {
+private:
+    static std::size_t hash(const Corner& c) {
+        std::uint64_t h = c.v * 0x9e3779b97f4a7c15ull;
+        h ^= (c.vt + 0x632be59bd9b4e019ull) * 0xc2b2ae3d27d4eb4full;
+        h ^= (c.vn + 0x165667b19e3779f9ull) * 0x27d4eb2f165667c5ull;
+        return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+    void grow(const std::vector<Corner>& corners) {
+        std::vector<std::uint32_t> s(slots_.empty() ? 1024 : slots_.size() * 2, 0);
+        const std::size_t mask = s.size() - 1;
+        for (std::size_t k = 0; k < corners.size(); ++k) {
+            std::size_t i = hash(corners[k]) & mask;
+            while (s[i] != 0) i = (i + 1) & mask;
+            s[i] = static_cast<std::uint32_t>(k + 1);
+        }
+        slots_.swap(s);
+    }
+    std::vector<std::uint32_t> slots_;
+};
+
+template <class T>
+class reader {
+public:
+    reader(const std::string& file) : file_(file) {}
+
+    void line(std::string_view s, std::size_t no) {
+        line_ = no;
+        for (char c : s) {
             const auto u = static_cast<unsigned char>(c);
             if ((u < 0x20 && !is_space(c)) || u == 0x7f)
-                fail(file, line_no, "control byte " + std::to_string(u) + " (not a text OBJ file?)");
+                fail(file_, no, "control byte " + std::to_string(u) + " (not a text OBJ file?)");
         }
-        const std::size_t hash = line.find('#');
-        if (hash != std::string_view::npos) line = line.substr(0, hash);
-        const auto f = split(line);
-        if (f.empty()) continue;
-        const bool is_v = f[0] == "v", is_vn = f[0] == "vn";
-        if (!is_v && !is_vn) continue;  // vt, f, o, g, s, usemtl, mtllib, ...
-        const std::size_t need = 3;
-        if (f.size() < need + 1)
-            fail(file, line_no, std::string(is_v ? "'v'" : "'vn'") + " needs 3 coordinates, found " +
-                                    std::to_string(f.size() - 1) + " (truncated file?)");
-        if (f.size() > (is_v ? 5u : 4u))
-            fail(file, line_no, std::string(is_v ? "'v'" : "'vn'") + " has too many fields (" +
-                                    std::to_string(f.size() - 1) + ")");
-        std::array<std::string, 3> xyz;
-        for (std::size_t i = 0; i < f.size() - 1; ++i) {
-            if (!looks_numeric(f[i + 1]))
-                fail(file, line_no, "'" + std::string(f[i + 1].substr(0, 32)) + "' is not a finite decimal number");
-            if (i < 3) xyz[i] = std::string(f[i + 1]);
-        }
-        if (f.size() == 5) {
-            // v x y z w: a homogeneous position; only w = 1 is an ordinary point.
-            const std::string w(f[4]);
-            double wv = 0;
-            try {
-                wv = parse_number<double>(w, 0);  // the whole field: "1-5" is malformed, not 1
-            } catch (const input_error& e) {
-                fail(file, line_no, e.what());
-            }
-            if (wv != 1.0)
-                fail(file, line_no, "homogeneous position with w = " + std::string(w.substr(0, 32)) +
-                                        " (only w = 1 is supported)");
-        }
-        auto& list = is_v ? d.positions : d.normals;
-        if (list.size() >= obj_max_vertices)
-            fail(file, line_no, "more than " + std::to_string(obj_max_vertices) + " entries");
-        list.push_back(std::move(xyz));
-        (is_v ? d.position_lines : d.normal_lines).push_back(line_no);
+        const std::size_t hash = s.find('#');
+        if (hash != std::string_view::npos) s = s.substr(0, hash);
+        split(s, f_);
+        if (f_.n == 0) return;
+        const std::string_view k = f_.f[0];
+        if (k == "v") return position();
+        if (k == "vn") return normal();
+        if (k == "vt") return uv();
+        if (k == "f") return face();
+        if (k == "g" || k == "o") return group(s);
+        // s, usemtl, mtllib, l, p, ...: not geometry that is baked
     }
-    return d;
+
+    obj_mesh<T> finish() {
+        close_group();
+        if (!named_groups_) m_.groups.clear();
+        return std::move(m_);
+    }
+
+private:
+    T number(std::string_view t) {
+        if (!looks_numeric(t))
+            fail(file_, line_, "'" + std::string(t.substr(0, 32)) + "' is not a finite decimal number");
+        try {
+            return parse_number<T>(t, 0);
+        } catch (const input_error& e) {
+            fail(file_, line_, e.what());
+        }
+    }
+
+    void need(const char* what, std::size_t lo, std::size_t hi) {
+        const std::size_t got = f_.n - 1;
+        if (got < lo)
+            fail(file_, line_, std::string("'") + what + "' needs " + std::to_string(lo) + " coordinate" +
+                                   (lo == 1 ? "" : "s") + ", found " + std::to_string(got) + " (truncated file?)");
+        if (got > hi || f_.more)
+            fail(file_, line_, std::string("'") + what + "' has too many fields (" +
+                                   (f_.more ? std::string("more than 64") : std::to_string(got)) + ")");
+    }
+
+    void position() {
+        // v x y z [w] or, with vertex colours, v x y z r g b [w] (the colours are not baked).
+        need("v", 3, 7);
+        const std::size_t got = f_.n - 1;
+        if (got == 3 || got == 4 || got == 6 || got == 7) {
+            for (std::size_t i = 0; i < 3; ++i) m_.v.push_back(number(f_.f[1 + i]));
+            for (std::size_t i = 4; i <= got; ++i) (void)number(f_.f[i]);
+            if (got == 4 || got == 7) {
+                // A homogeneous position: only w = 1 is an ordinary point.
+                const std::string_view w = got == 4 ? f_.f[4] : f_.f[7];
+                double wv = 0;
+                try {
+                    wv = parse_number<double>(w, 0);  // the whole field: "1-5" is malformed, not 1
+                } catch (const input_error& e) {
+                    fail(file_, line_, e.what());
+                }
+                if (wv != 1.0)
+                    fail(file_, line_, "homogeneous position with w = " + std::string(w.substr(0, 32)) +
+                                           " (only w = 1 is supported)");
+            }
+            if (got >= 6) ++m_.ignored_colours;
+        } else {
+            fail(file_, line_, "'v' takes x y z [w] or x y z r g b, found " + std::to_string(got) + " values");
+        }
+        m_.v_line.push_back(line32());
+    }
+    void normal() {
+        need("vn", 3, 3);
+        for (std::size_t i = 0; i < 3; ++i) m_.vn.push_back(number(f_.f[1 + i]));
+        m_.vn_line.push_back(line32());
+    }
+    void uv() {
+        need("vt", 1, 3);  // u [v [w]]: w (3D textures) is not baked
+        m_.vt.push_back(number(f_.f[1]));
+        m_.vt.push_back(f_.n > 2 ? number(f_.f[2]) : T(0));
+        if (f_.n > 3) (void)number(f_.f[3]);
+    }
+    std::uint32_t line32() const { return line_ > 0xffffffffu ? 0xffffffffu : static_cast<std::uint32_t>(line_); }
+
+    // One index of a face corner: 1-based, or negative (relative to the end of the list so far).
+    std::uint32_t index(std::string_view t, std::size_t count, const char* list) {
+        bool neg = false;
+        std::size_t i = 0;
+        if (!t.empty() && (t[0] == '-' || t[0] == '+')) {
+            neg = t[0] == '-';
+            i = 1;
+        }
+        if (i == t.size()) fail(file_, line_, "face index '" + std::string(t.substr(0, 32)) + "' is not a number");
+        std::uint64_t x = 0;
+        for (; i < t.size(); ++i) {
+            if (t[i] < '0' || t[i] > '9' || x > 0xffffffffull)
+                fail(file_, line_, "face index '" + std::string(t.substr(0, 32)) + "' is not a valid index");
+            x = x * 10 + static_cast<std::uint64_t>(t[i] - '0');
+        }
+        if (x == 0) fail(file_, line_, std::string("face index 0: OBJ indices start at 1 (or are negative)"));
+        if (neg ? x > count : x > count)
+            fail(file_, line_, std::string("face refers to ") + list + " " + (neg ? "-" : "") + std::to_string(x) +
+                                   ", but " + std::to_string(count) + " " + (count == 1 ? "is" : "are") +
+                                   " defined before this line");
+        return static_cast<std::uint32_t>(neg ? count - x : x - 1);
+    }
+
+    void face() {
+        const std::size_t n = f_.n - 1;
+        if (n < 3)
+            fail(file_, line_, "'f' needs at least 3 corners, found " + std::to_string(n) +
+                                   (n == 0 ? " (truncated file?)" : ""));
+        if (f_.more) fail(file_, line_, "'f' has more than 63 corners");
+        const std::size_t nv = m_.v.size() / 3, nt = m_.vt.size() / 2, nn = m_.vn.size() / 3;
+        std::uint32_t ids[fields::max];
+        for (std::size_t c = 0; c < n; ++c) {
+            const std::string_view t = f_.f[1 + c];
+            // v, v/vt, v//vn or v/vt/vn
+            const std::size_t s1 = t.find('/');
+            const std::size_t s2 = s1 == std::string_view::npos ? s1 : t.find('/', s1 + 1);
+            if (s2 != std::string_view::npos && t.find('/', s2 + 1) != std::string_view::npos)
+                fail(file_, line_, "face corner '" + std::string(t.substr(0, 32)) + "' has more than v/vt/vn");
+            typename obj_mesh<T>::corner k{};
+            k.v = index(t.substr(0, s1), nv, "position");
+            const std::string_view vt = s1 == std::string_view::npos ? std::string_view()
+                                        : t.substr(s1 + 1, s2 == std::string_view::npos ? std::string_view::npos : s2 - s1 - 1);
+            const std::string_view vn = s2 == std::string_view::npos ? std::string_view() : t.substr(s2 + 1);
+            if (s2 != std::string_view::npos && vn.empty())
+                fail(file_, line_, "face corner '" + std::string(t.substr(0, 32)) + "' ends with '/'");
+            k.vt = vt.empty() ? obj_mesh<T>::npos : index(vt, nt, "uv");
+            k.vn = vn.empty() ? obj_mesh<T>::npos : index(vn, nn, "normal");
+            const bool has_t = !vt.empty(), has_n = !vn.empty();
+            if (m_.faces == 0 && c == 0) {
+                m_.has_uvs = has_t;
+                m_.has_normals = has_n;
+                form_line_ = line_;
+            } else if (has_t != m_.has_uvs || has_n != m_.has_normals) {
+                fail(file_, line_, std::string("face corner '") + std::string(t.substr(0, 32)) + "' " +
+                                       (has_t != m_.has_uvs ? (has_t ? "has a uv" : "has no uv")
+                                                            : (has_n ? "has a normal" : "has no normal")) +
+                                       ", unlike the first face (line " + std::to_string(form_line_) +
+                                       "): every corner must carry the same attributes");
+            }
+            ids[c] = map_.find_or_add(k, m_.corners);
+        }
+        ++m_.faces;
+        auto tri = [&](std::size_t a, std::size_t b, std::size_t c) {
+            m_.indices.push_back(ids[a]);
+            m_.indices.push_back(ids[b]);
+            m_.indices.push_back(ids[c]);
+        };
+        if (n == 3) {
+            tri(0, 1, 2);
+        } else if (n == 4) {
+            // Split along the shorter diagonal (as tinyobjloader does): better for non-planar quads.
+            auto p = [&](std::size_t c, std::size_t i) { return m_.v[3 * m_.corners[ids[c]].v + i]; };
+            T d02 = 0, d13 = 0;
+            for (std::size_t i = 0; i < 3; ++i) {
+                const T a = p(2, i) - p(0, i), b = p(3, i) - p(1, i);
+                d02 += a * a;
+                d13 += b * b;
+            }
+            if (d02 < d13) {
+                tri(0, 1, 2);
+                tri(0, 2, 3);
+            } else {
+                tri(0, 1, 3);
+                tri(1, 2, 3);
+            }
+        } else {
+            ++m_.polygons_over_4;
+            for (std::size_t c = 1; c + 1 < n; ++c) tri(0, c, c + 1);  // a fan: convex polygons
+        }
+    }
+
+    void close_group() {
+        if (m_.groups.empty()) return;
+        auto& g = m_.groups.back();
+        g.index_count = m_.indices.size() - g.first_index;
+        if (g.index_count == 0) m_.groups.pop_back();
+    }
+    void group(std::string_view s) {
+        named_groups_ = true;
+        // The name is the rest of the line (OBJ allows several group names: kept together).
+        const std::size_t b = s.find_first_not_of(" \t", 1);
+        std::string_view name = b == std::string_view::npos ? std::string_view() : s.substr(b);
+        while (!name.empty() && is_space(name.back())) name.remove_suffix(1);
+        if (m_.groups.empty() && !m_.indices.empty()) m_.groups.push_back({"", 0, 0});  // faces before it
+        close_group();
+        m_.groups.push_back({std::string(name), m_.indices.size(), 0});
+    }
+
+    const std::string& file_;
+    std::size_t line_ = 0, form_line_ = 0;
+    bool named_groups_ = false;
+    fields f_;
+    obj_mesh<T> m_;
+    corner_map<typename obj_mesh<T>::corner> map_;
+};
+
+}  // namespace
+
+template <class T>
+obj_mesh<T> read_obj(byte_source& in, const std::string& file) {
+    reader<T> r(file);
+    // A fixed buffer: lines are at most obj_max_line bytes, so a chunk plus the carried-over
+    // part of a line always fits.
+    constexpr std::size_t chunk = 1u << 20;
+    const auto buf = std::make_unique<char[]>(chunk + obj_max_line + 2);
+    std::size_t have = 0, line_no = 0;
+    bool eof = false;
+    while (!eof || have > 0) {
+        if (!eof) {
+            const std::size_t got = in.read(buf.get() + have, chunk);
+            if (got == 0) eof = true;
+            have += got;
+        }
+        std::size_t pos = 0;
+        for (;;) {
+            const char* nl = static_cast<const char*>(std::memchr(buf.get() + pos, '\n', have - pos));
+            std::size_t end;
+            if (nl) {
+                end = static_cast<std::size_t>(nl - buf.get());
+            } else if (eof) {
+                if (pos == have) break;
+                end = have;  // the last line has no newline
+            } else {
+                break;
+            }
+            ++line_no;
+            if (end - pos > obj_max_line)
+                fail(file, line_no, "line longer than " + std::to_string(obj_max_line) + " bytes");
+            r.line(std::string_view(buf.get() + pos, end - pos), line_no);
+            pos = end + 1;
+            if (pos > have) pos = have;
+        }
+        // Keep the unfinished line; it must be short.
+        const std::size_t rest = have - pos;
+        if (rest > obj_max_line) fail(file, line_no + 1, "line longer than " + std::to_string(obj_max_line) + " bytes");
+        std::memmove(buf.get(), buf.get() + pos, rest);
+        have = rest;
+        if (eof && pos == 0 && rest == 0) break;
+    }
+    return r.finish();
 }
+
+template obj_mesh<float> read_obj<float>(byte_source&, const std::string&);
+template obj_mesh<double> read_obj<double>(byte_source&, const std::string&);
 
 }  // namespace cxform_bake

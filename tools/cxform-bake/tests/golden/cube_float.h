@@ -2,10 +2,14 @@
  * Expression: scale(2, 1, 0.5) * rotation_y(90deg) * translation(0, 1, 0)
  * Element type: float (hex-float literals: exact bits)
  * Convention: row vectors, v' = v M; 4x4 homogeneous matrix, row-major, translation
- * in the bottom row. Mesh positions and normals are already transformed.
+ * in the bottom row. Mesh: indexed triangles (3 indices each, counter-clockwise as in the
+ * file); positions transformed as points, normals by the normal matrix, uvs unchanged;
+ * layout: one array per attribute.
  */
 #ifndef CXFORM_BAKE_cube_H
 #define CXFORM_BAKE_cube_H
+
+#include <stdint.h>
 
 static const float cube[4][4] = {
     {0x0p+0f /* 0 */, 0x0p+0f /* 0 */, -0x1p+1f /* -2 */, 0x0p+0f /* 0 */},
@@ -14,26 +18,50 @@ static const float cube[4][4] = {
     {0x0p+0f /* 0 */, 0x1p+0f /* 1 */, 0x0p+0f /* 0 */, 0x1p+0f /* 1 */}
 };
 
-#define CUBE_POSITIONS_COUNT 8
+#define CUBE_VERTEX_COUNT 8
 static const float cube_positions[8][3] = {
     {-0x1p-2f /* -0.25 */, 0x1p-1f /* 0.5 */, 0x1p+0f /* 1 */},
-    {-0x1p-2f /* -0.25 */, 0x1p-1f /* 0.5 */, -0x1p+0f /* -1 */},
-    {-0x1p-2f /* -0.25 */, 0x1.8p+0f /* 1.5 */, -0x1p+0f /* -1 */},
     {-0x1p-2f /* -0.25 */, 0x1.8p+0f /* 1.5 */, 0x1p+0f /* 1 */},
+    {-0x1p-2f /* -0.25 */, 0x1.8p+0f /* 1.5 */, -0x1p+0f /* -1 */},
+    {-0x1p-2f /* -0.25 */, 0x1p-1f /* 0.5 */, -0x1p+0f /* -1 */},
     {0x1p-2f /* 0.25 */, 0x1p-1f /* 0.5 */, 0x1p+0f /* 1 */},
     {0x1p-2f /* 0.25 */, 0x1p-1f /* 0.5 */, -0x1p+0f /* -1 */},
     {0x1p-2f /* 0.25 */, 0x1.8p+0f /* 1.5 */, -0x1p+0f /* -1 */},
     {0x1p-2f /* 0.25 */, 0x1.8p+0f /* 1.5 */, 0x1p+0f /* 1 */}
 };
-
-#define CUBE_NORMALS_COUNT 6
-static const float cube_normals[6][3] = {
-    {0x0p+0f /* 0 */, 0x0p+0f /* 0 */, -0x1p+0f /* -1 */},
-    {0x0p+0f /* 0 */, 0x0p+0f /* 0 */, 0x1p+0f /* 1 */},
-    {0x0p+0f /* 0 */, 0x1p+0f /* 1 */, 0x0p+0f /* 0 */},
-    {0x0p+0f /* 0 */, -0x1p+0f /* -1 */, 0x0p+0f /* 0 */},
+static const float cube_normals[8][3] = {
+    {-0x1p+0f /* -1 */, 0x0p+0f /* 0 */, -0x0p+0f /* -0 */},
+    {-0x1p+0f /* -1 */, 0x0p+0f /* 0 */, -0x0p+0f /* -0 */},
+    {-0x1p+0f /* -1 */, 0x0p+0f /* 0 */, -0x0p+0f /* -0 */},
+    {-0x1p+0f /* -1 */, 0x0p+0f /* 0 */, -0x0p+0f /* -0 */},
     {0x1p+0f /* 1 */, 0x0p+0f /* 0 */, 0x0p+0f /* 0 */},
-    {-0x1p+0f /* -1 */, 0x0p+0f /* 0 */, -0x0p+0f /* -0 */}
+    {0x1p+0f /* 1 */, 0x0p+0f /* 0 */, 0x0p+0f /* 0 */},
+    {0x1p+0f /* 1 */, 0x0p+0f /* 0 */, 0x0p+0f /* 0 */},
+    {0x1p+0f /* 1 */, 0x0p+0f /* 0 */, 0x0p+0f /* 0 */}
+};
+static const float cube_uvs[8][2] = {
+    {0x0p+0f /* 0 */, 0x0p+0f /* 0 */},
+    {0x0p+0f /* 0 */, 0x1p+0f /* 1 */},
+    {0x1p+0f /* 1 */, 0x1p+0f /* 1 */},
+    {0x1p+0f /* 1 */, 0x0p+0f /* 0 */},
+    {0x0p+0f /* 0 */, 0x0p+0f /* 0 */},
+    {0x1p+0f /* 1 */, 0x0p+0f /* 0 */},
+    {0x1p+0f /* 1 */, 0x1p+0f /* 1 */},
+    {0x0p+0f /* 0 */, 0x1p+0f /* 1 */}
+};
+
+#define CUBE_INDEX_COUNT 12
+static const uint32_t cube_indices[12] = {
+    0, 1, 3, 1, 2, 3, 4, 5, 7, 5, 6, 7
+};
+
+/* Groups (OBJ g / o): a name and a range of the index buffer (first index, index count). */
+#define CUBE_GROUP_COUNT 1
+static const char *const cube_group_names[1] = {
+    "cube"
+};
+static const uint32_t cube_groups[1][2] = {
+    {0, 12}
 };
 
 #endif /* CXFORM_BAKE_cube_H */

@@ -2,7 +2,7 @@
  * Expression: rotation(axis(0.6, 0.8, 0), 30deg) * scale(2, 2, 1) * translation(1, 0, 0)
  * Element type: float (hex-float literals: exact bits)
  * Convention: row vectors, v' = v M; 4x4 homogeneous matrix, row-major, translation
- * in the bottom row. Mesh positions and normals are already transformed.
+ * in the bottom row.
  */
 #ifndef CXFORM_BAKE_demo_transform_H
 #define CXFORM_BAKE_demo_transform_H

@@ -2,7 +2,7 @@
  * Expression: rotation_z(90deg) * translation(1, 2, 3)
  * Element type: double (hex-float literals: exact bits)
  * Convention: row vectors, v' = v M; 4x4 homogeneous matrix, row-major, translation
- * in the bottom row. Mesh positions and normals are already transformed.
+ * in the bottom row.
  */
 #ifndef CXFORM_BAKE_quarter_H
 #define CXFORM_BAKE_quarter_H

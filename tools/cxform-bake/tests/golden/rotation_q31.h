@@ -2,7 +2,7 @@
  * Expression: rotation_z(30deg)
  * Element type: q31 (raw integers; value = raw / 2^31)
  * Convention: row vectors, v' = v M; 4x4 homogeneous matrix, row-major, translation
- * in the bottom row. Mesh positions and normals are already transformed.
+ * in the bottom row.
  */
 #ifndef CXFORM_BAKE_rz30_H
 #define CXFORM_BAKE_rz30_H
