@@ -195,7 +195,7 @@ cxform_bake_test(non_unit_normal RC 1 ERR "reflection: the normal .* not unit le
 cxform_bake_test(angle_without_unit RC 1 ERR "give a unit: 30deg" ARGS "rotation_z(30)")
 cxform_bake_test(unbalanced RC 1 ERR "missing '\\)' for the '\\(' at column 6\n  scale\\(2, 2, 1\n               \\^" ARGS "scale(2, 2, 1")
 cxform_bake_test(missing_star RC 1 ERR "expected '\\*' between transforms" ARGS "scale(2, 2, 1) rotation_z(1rad)")
-cxform_bake_test(unknown_function RC 1 ERR "unknown function 'rotate_z'" ARGS "rotate_z(30deg)")
+cxform_bake_test(unknown_function RC 1 ERR "unknown function 'rotate_z'; did you mean rotation_z\\?" ARGS "rotate_z(30deg)")
 cxform_bake_test(wrong_arity RC 1 ERR "shear_xy takes 2 arguments" ARGS "shear_xy(1)")
 cxform_bake_test(nan RC 1 ERR "'nan' is not allowed: every value must be a finite number" ARGS "scale(nan, 1, 1)")
 cxform_bake_test(inf RC 1 ERR "'inf' is not allowed" ARGS "translation(inf, 0, 0)")
@@ -211,6 +211,16 @@ cxform_bake_test(multi_line_expression_file RC 1
     ERR "multi_line\\.txt:2:16: error: rotation_z: the angle must be an angle.*\n    \\* rotation_z\\(30\\)\n                 \\^\n$"
     ARGS -e "${inputs}/multi_line.txt")
 cxform_bake_test(bad_character RC 1 ERR "unexpected '#'" ARGS "scale(2, 2, 2) # comment")
+# Hints for the usual slips.
+cxform_bake_test(hint_unit_after_space RC 1 ERR "1:15: error: no space between a number and its unit: write 90deg \\(or 90_deg\\)"
+    ARGS "rotation_y(90 deg)")
+cxform_bake_test(hint_degree_sign RC 1 ERR "1:14: error: '°' is not part of the syntax: write 90deg \\(or 90_deg\\)"
+    ARGS "rotation_y(90°)")
+cxform_bake_test(hint_times_sign RC 1 ERR "'×' is not part of the syntax: write '\\*'" ARGS "rotation_y(90deg) × scale(2)")
+cxform_bake_test(hint_translate RC 1 ERR "unknown function 'translate'; did you mean translation\\?" ARGS "translate(1, 2, 3)")
+cxform_bake_test(hint_misspelt RC 1 ERR "unknown function 'scael'; did you mean scale\\?" ARGS "scael(2)")
+# Every message has the tool's prefix, warnings too.
+cxform_bake_test(warning_prefix ERR "^cxform-bake: warning: matrix entry \\[0\\]\\[0\\] is 1\\.0, saturated" ARGS -t q15 "identity()")
 cxform_bake_test(deep_nesting RC 1 ERR "nested too deeply"
     ARGS "inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(inverse(identity()")
 cxform_bake_test(q15_out_of_range RC 1 ERR "matrix entry \\[0\\]\\[0\\] is 2, outside the fixed-point range" ARGS -t q15 "scale(2, 1, 1)")

@@ -4,6 +4,8 @@
 // Distributed under the Boost Software License, Version 1.0.
 #pragma once
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -453,7 +455,49 @@ private:
         }
         if (f == "nan" || f == "NaN" || f == "inf" || f == "infinity")
             throw input_error("'" + f + "' is not allowed: every value must be a finite number", n.column);
-        throw input_error("unknown function '" + f + "' (see cxform-bake --help for the list)", n.column);
+        throw input_error("unknown function '" + f + "'" + suggestion(f) + " (see cxform-bake --help for the list)",
+                          n.column);
+    }
+
+    // "; did you mean 'translation'?" for a misspelt or other-library name, or "".
+    static std::string suggestion(const std::string& f) {
+        static constexpr std::pair<std::string_view, std::string_view> aliases[] = {
+            {"translate", "translation"}, {"move", "translation"},     {"rotate", "rotation"},
+            {"rotate_x", "rotation_x"},   {"rotate_y", "rotation_y"}, {"rotate_z", "rotation_z"},
+            {"rotx", "rotation_x"},       {"roty", "rotation_y"},     {"rotz", "rotation_z"},
+            {"scaling", "scale"},         {"reflect", "reflection"},  {"mirror", "reflection"},
+            {"project", "projection"},    {"invert", "inverse"},      {"inv", "inverse"},
+            {"normalise", "normalize"},   {"vector", "axis"},         {"vec3", "axis"},
+            {"deg", "degrees"},           {"rad", "radians"},         {"id", "identity"}};
+        for (const auto& [from, to] : aliases)
+            if (f == from) return "; did you mean " + std::string(to) + "?";
+        static constexpr std::string_view known[] = {
+            "axis", "vec", "normalize", "degrees", "radians", "turns", "identity", "rotation", "rotation_x",
+            "rotation_y", "rotation_z", "scale", "projection", "reflection", "projection_xy", "projection_xz",
+            "projection_yz", "reflection_xy", "reflection_xz", "reflection_yz", "shear_xy", "shear_xz", "shear_yz",
+            "translation", "inverse", "rigid_inverse"};
+        // The closest known name within edit distance 2 (case-insensitive), if there is one.
+        std::string_view best;
+        std::size_t best_d = 3;
+        for (const auto k : known) {
+            std::vector<std::size_t> row(k.size() + 1);
+            for (std::size_t j = 0; j <= k.size(); ++j) row[j] = j;
+            for (std::size_t i = 1; i <= f.size(); ++i) {
+                std::size_t diag = row[0];
+                row[0] = i;
+                for (std::size_t j = 1; j <= k.size(); ++j) {
+                    const std::size_t up = row[j];
+                    const char a = static_cast<char>(std::tolower(static_cast<unsigned char>(f[i - 1])));
+                    row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a == k[j - 1] ? 0u : 1u)});
+                    diag = up;
+                }
+            }
+            if (row[k.size()] < best_d) {
+                best_d = row[k.size()];
+                best = k;
+            }
+        }
+        return best.empty() ? std::string() : "; did you mean " + std::string(best) + "?";
     }
 
     std::string_view expr_;

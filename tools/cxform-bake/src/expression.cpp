@@ -46,6 +46,17 @@ public:
             default: break;
         }
         if (is_digit(c) || (c == '.' && i_ + 1 < s_.size() && is_digit(s_[i_ + 1]))) return number(t);
+        if (c == '\xc2' && i_ + 1 < s_.size() && s_[i_ + 1] == '\xb0') {
+            // "90°": name the number in the hint when it is right before the sign.
+            std::size_t e = i_;
+            while (e > 0 && s_[e - 1] == ' ') --e;
+            std::size_t b = e;
+            while (b > 0 && (is_digit(s_[b - 1]) || s_[b - 1] == '.')) --b;
+            const std::string num = b < e ? std::string(s_.substr(b, e - b)) : "90";
+            throw input_error("'\u00b0' is not part of the syntax: write " + num + "deg (or " + num + "_deg)", i_);
+        }
+        if (c == '\xc3' && i_ + 1 < s_.size() && s_[i_ + 1] == '\x97')
+            throw input_error("'\u00d7' is not part of the syntax: write '*' to compose transforms", i_);
         if (is_name_start(c)) {
             const std::size_t b = i_;
             while (i_ < s_.size() && is_name_char(s_[i_])) ++i_;
@@ -91,6 +102,18 @@ private:
             } else {
                 throw input_error("unknown unit '" + u + "' (use deg, rad or turn)", ub);
             }
+        } else {
+            // "90 deg": a unit after a space is a frequent slip; say how to write it.
+            std::size_t j = i_;
+            while (j < s_.size() && (s_[j] == ' ' || s_[j] == '\t')) ++j;
+            const std::size_t ub = j;
+            while (j < s_.size() && is_name_char(s_[j])) ++j;
+            const std::string_view u = s_.substr(ub, j - ub);
+            if (j > i_ && ub > i_ && (u == "deg" || u == "rad" || u == "turn" || u == "degrees" || u == "radians" ||
+                                      u == "turns" || u == "degree" || u == "radian"))
+                throw input_error("no space between a number and its unit: write " + t.text + std::string(u) +
+                                      " (or " + t.text + "_" + std::string(u) + ")",
+                                  ub);
         }
         return t;
     }
