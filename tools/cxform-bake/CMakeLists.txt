@@ -334,6 +334,25 @@ add_test(NAME bake.c_header.same_bits_as_cpp
             "-DDIR=${verify_dir}"
             "-DINCLUDE=${PROJECT_SOURCE_DIR}/include" -P "${CMAKE_CURRENT_SOURCE_DIR}/tests/compile_and_run.cmake")
 set_tests_properties(bake.c_header.same_bits_as_cpp PROPERTIES FIXTURES_REQUIRED bake_c_header LABELS "cli")
+# The binary output: the .S assembles with the project's compiler, and the data equal the C++
+# header's bit for bit (separate and interleaved layouts, float and q15).
+foreach(case separate_float interleaved_float separate_q15 interleaved_double)
+    string(REPLACE "_" ";" parts "${case}")
+    list(GET parts 0 layout)
+    list(GET parts 1 type)
+    set(expr "rotation(normalize(axis(1, 2, 2)), 40deg) * scale(2, 1, 0.5) * translation(1, 2, 3)")
+    if(type STREQUAL "q15")
+        set(expr "scale(0.25, 0.25, 0.25) * rotation_y(30deg)")
+    endif()
+    add_test(NAME bake.bin.${case}
+        COMMAND "${CMAKE_COMMAND}" "-DTOOL=$<TARGET_FILE:cxform-bake>" "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+                "-DCXX=${CMAKE_CXX_COMPILER}" "-DCXX_FLAGS=${cxx_flags}" "-DINCLUDE=${PROJECT_SOURCE_DIR}/include"
+                "-DDIR=${CMAKE_CURRENT_BINARY_DIR}/bin_check/${case}" "-DMESH=${inputs}/indexed.obj"
+                "-DEXPRESSION=${expr}" "-DLAYOUT=${layout}" "-DTYPE=${type}"
+                -P "${CMAKE_CURRENT_SOURCE_DIR}/tests/bin_check.cmake")
+    set_tests_properties(bake.bin.${case} PROPERTIES LABELS "cli")
+endforeach()
+
 find_program(CXFORM_C_COMPILER NAMES cc gcc clang)
 if(CXFORM_C_COMPILER)
     add_test(NAME bake.c_header.compiles_as_c99
