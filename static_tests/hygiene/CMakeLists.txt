@@ -26,3 +26,12 @@ foreach(header IN LISTS CXFORM_HEADERS)
     file(CONFIGURE OUTPUT "${tu}" CONTENT "#include <${rel}>\nint main() {}\n")
     cxform_add_static_test("${tu}" NAME "hygiene.strict.${rel}" FLAGS ${strict_flags})
 endforeach()
+
+# `using namespace cxform;` with and without <cmath>: an unqualified sin(0.5) reaches cxform or is
+# ambiguous, never the C library (-fno-builtin: GCC then does not fold the C library's functions
+# in constant expressions either, so a constexpr evaluation proves the call is cxform's).
+# static_tests/fail/using_namespace_cmath.cpp checks the ambiguity's diagnostic.
+cxform_add_static_test("${CMAKE_CURRENT_SOURCE_DIR}/using_namespace.cpp" NAME hygiene.using_namespace
+    FLAGS -fno-builtin)
+cxform_add_static_test("${CMAKE_CURRENT_SOURCE_DIR}/using_namespace_cmath.cpp"
+    NAME hygiene.using_namespace_cmath FLAGS -fno-builtin)

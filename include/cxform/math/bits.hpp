@@ -8,6 +8,7 @@
 
 #include "../scalar.hpp"
 #include "detail/fp.hpp"
+#include "detail/overloads.hpp"
 
 CXFORM_FP_BEGIN
 
@@ -159,6 +160,19 @@ template <ieee_floating T>
     if (d > T(0) || (detail::exactly_equal(d, T(0)) && p.odd)) res = p.r < T(0) ? p.r + ay : p.r - ay;
     return detail::exactly_equal(res, T(0)) ? copysign(T(0), x) : res;
 }
+
+// Plain overloads, so that `using namespace cxform;` next to <cmath> never silently calls the C
+// library's function instead (math/detail/overloads.hpp says why and what happens).
+CXFORM_DETAIL_BITS_OVERLOADS(1, signbit)
+CXFORM_DETAIL_BITS_OVERLOADS(1, abs)
+CXFORM_DETAIL_BITS_OVERLOADS(2, copysign)
+CXFORM_DETAIL_BITS_OVERLOADS(1i, ldexp)
+CXFORM_DETAIL_BITS_OVERLOADS(1, trunc)
+CXFORM_DETAIL_BITS_OVERLOADS(1, floor)
+CXFORM_DETAIL_BITS_OVERLOADS(1, ceil)
+CXFORM_DETAIL_BITS_OVERLOADS(1, round)
+CXFORM_DETAIL_BITS_OVERLOADS(2, fmod)
+CXFORM_DETAIL_BITS_OVERLOADS(2, remainder)
 
 }  // namespace cxform
 

@@ -9,6 +9,7 @@
 #include "bits.hpp"
 #include "detail/constants.hpp"
 #include "detail/fp.hpp"
+#include "detail/overloads.hpp"
 #include "sqrt.hpp"
 
 CXFORM_FP_BEGIN
@@ -217,6 +218,13 @@ template <ieee_floating T>
     else
         return detail::acos_impl(x);
 }
+
+// Plain overloads, so that `using namespace cxform;` next to <cmath> never silently calls the C
+// library's function instead (math/detail/overloads.hpp says why and what happens).
+CXFORM_DETAIL_MATH_OVERLOADS(1, atan)
+CXFORM_DETAIL_MATH_OVERLOADS(2, atan2)
+CXFORM_DETAIL_MATH_OVERLOADS(1, asin)
+CXFORM_DETAIL_MATH_OVERLOADS(1, acos)
 
 }  // namespace cxform
 

@@ -8,6 +8,7 @@
 
 #include "../scalar.hpp"
 #include "detail/fp.hpp"
+#include "detail/overloads.hpp"
 
 CXFORM_FP_BEGIN
 
@@ -89,6 +90,10 @@ template <ieee_floating T>
         }
     }
 }
+
+// Plain overloads, so that `using namespace cxform;` next to <cmath> never silently calls the C
+// library's function instead (math/detail/overloads.hpp says why and what happens).
+CXFORM_DETAIL_MATH_OVERLOADS(1, sqrt)
 
 }  // namespace cxform
 

@@ -8,6 +8,7 @@
 
 #include "../scalar.hpp"
 #include "detail/fp.hpp"
+#include "detail/overloads.hpp"
 #include "detail/reduce.hpp"
 #include "detail/trig_kernels.hpp"
 
@@ -145,6 +146,12 @@ template <ieee_floating T>
         return detail::sincos_impl(x);
     }
 }
+
+// Plain overloads, so that `using namespace cxform;` next to <cmath> never silently calls the C
+// library's function instead (math/detail/overloads.hpp says why and what happens).
+CXFORM_DETAIL_MATH_OVERLOADS(1, sin)
+CXFORM_DETAIL_MATH_OVERLOADS(1, cos)
+CXFORM_DETAIL_MATH_OVERLOADS(1, tan)
 
 }  // namespace cxform
 
