@@ -100,15 +100,26 @@ constexpr decomposed<T> decompose_affine(const affine<T, 3>& a, reflections allo
     const T s0 = length(r0);
     if (!(s0 > T(0))) return {{}, 1};
     const vec<T, 3> u0 = r0 / s0;
-    const T h01 = dot(r1, u0);
-    const vec<T, 3> p1 = r1 - h01 * u0;
+    // Each projection is done twice ("twice is enough", Kahan–Parlett): one classical pass
+    // leaves an orthogonality error of ε times the scale ratio, the second brings it to ε.
+    T h01 = dot(r1, u0);
+    vec<T, 3> p1 = r1 - h01 * u0;
+    const T c01 = dot(p1, u0);
+    h01 = h01 + c01;
+    p1 = p1 - c01 * u0;
     const T s1 = length(p1);
     if (!(s1 > rel * length(r1))) return {{}, 1};
     const vec<T, 3> u1 = p1 / s1;
-    const T h02 = dot(r2, u0);
-    const vec<T, 3> q2 = r2 - h02 * u0;
-    const T h12 = dot(q2, u1);
-    const vec<T, 3> p2 = q2 - h12 * u1;
+    T h02 = dot(r2, u0);
+    vec<T, 3> q2 = r2 - h02 * u0;
+    T h12 = dot(q2, u1);
+    vec<T, 3> p2 = q2 - h12 * u1;
+    const T c02 = dot(p2, u0);
+    h02 = h02 + c02;
+    p2 = p2 - c02 * u0;
+    const T c12 = dot(p2, u1);
+    h12 = h12 + c12;
+    p2 = p2 - c12 * u1;
     T s2 = length(p2);
     if (!(s2 > rel * length(r2))) return {{}, 1};
     vec<T, 3> u2 = p2 / s2;
@@ -120,7 +131,7 @@ constexpr decomposed<T> decompose_affine(const affine<T, 3>& a, reflections allo
     }
     const mat<T, 3, 3> r{{u0, u1, u2}};
     // K = H diag(s): K₁₀ = H₁₀ s₀, K₂₀ = H₂₀ s₀, K₂₁ = H₂₁ s₁.
-    return {{a.translation, matrix_to_quat(r), {s0, s1, s2}, h01 / s0, h02 / s0, h12 / s1}, 0};
+    return {{a.translation, normalize(matrix_to_quat(r)), {s0, s1, s2}, h01 / s0, h02 / s0, h12 / s1}, 0};
 }
 }  // namespace detail
 
