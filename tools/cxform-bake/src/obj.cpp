@@ -4,6 +4,7 @@
 #include "obj.hpp"
 
 #include <cerrno>
+#include <algorithm>
 #include <cstring>
 #include <memory>
 
@@ -85,6 +86,22 @@ template <class Corner>
 class corner_map {
 public:
     std::uint32_t find_or_add(const Corner& c, std::vector<Corner>& corners) {
+        // Most meshes pair each position with one (uv, normal): the vertex first made of a
+        // position is looked up directly, and only the others go through the hash table.
+        if (c.v >= by_v_.size()) by_v_.resize(std::max<std::size_t>(c.v + 1, by_v_.size() * 2), npos);
+        const std::uint32_t first = by_v_[c.v];
+        if (first != npos) {
+            const Corner& o = corners[first];
+            if (o.vt == c.vt && o.vn == c.vn) return first;
+        }
+        const std::uint32_t id = find_or_add_hashed(c, corners);
+        if (first == npos) by_v_[c.v] = id;
+        return id;
+    }
+
+private:
+    static constexpr std::uint32_t npos = 0xffffffffu;
+    std::uint32_t find_or_add_hashed(const Corner& c, std::vector<Corner>& corners) {
         if ((corners.size() + 1) * 2 > slots_.size()) grow(corners);
         const std::size_t mask = slots_.size() - 1;
         for (std::size_t i = hash(c) & mask;; i = (i + 1) & mask) {
@@ -99,7 +116,6 @@ public:
         }
     }
 
-private:
     static std::size_t hash(const Corner& c) {
         std::uint64_t h = c.v * 0x9e3779b97f4a7c15ull;
         h ^= (c.vt + 0x632be59bd9b4e019ull) * 0xc2b2ae3d27d4eb4full;
@@ -117,6 +133,7 @@ private:
         slots_.swap(s);
     }
     std::vector<std::uint32_t> slots_;
+    std::vector<std::uint32_t> by_v_;
 };
 
 template <class T>
