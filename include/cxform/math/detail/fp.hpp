@@ -45,7 +45,15 @@ inline constexpr bool is_binary64 =
 /// The type the math is evaluated in: float in double (rounded once at the end), any binary64
 /// type as double, x87 long double as itself.
 template <class T>
-using eval_t = std::conditional_t<std::is_same_v<T, float> || is_binary64<T>, double, T>;
+struct eval_type {
+    static_assert(CXFORM_LONG_DOUBLE_MATH || digits<T> != 113,
+                  "cxform math: long double is IEEE binary128 on this target (AArch64, RISC-V "
+                  "Linux) and its trig, inverse trig and sqrt are not implemented yet "
+                  "(CXFORM_LONG_DOUBLE_MATH is 0): use double");
+    using type = std::conditional_t<std::is_same_v<T, float> || is_binary64<T>, double, T>;
+};
+template <class T>
+using eval_t = typename eval_type<T>::type;
 
 /// a + b = s + e exactly (Knuth), for any a, b (no overflow).
 template <class T>
