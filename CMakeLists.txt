@@ -22,11 +22,8 @@ file(GLOB_RECURSE CXFORM_HEADERS CONFIGURE_DEPENDS
 add_library(cxform INTERFACE)
 add_library(cxform::cxform ALIAS cxform)
 target_compile_features(cxform INTERFACE cxx_std_20)
-# Same bits at compile time and at run time: GCC's SLP vectorizer fuses vector multiply-adds even
-# through __builtin_assoc_barrier (measured: dense v * M and M * M at -O2 -march=haswell), so the
-# target turns contraction off for GCC users. Clang needs nothing (the headers' pragma holds).
-# Non-CMake users: see README, "Determinism".
-target_compile_options(cxform INTERFACE $<$<CXX_COMPILER_ID:GNU>:-ffp-contract=off>)
+# The target carries include paths and the C++20 requirement only: nothing lands on a consumer's
+# compile line. The same-bits guarantee is kept by the headers themselves (docs/determinism.md).
 target_sources(cxform INTERFACE
     FILE_SET HEADERS BASE_DIRS "${PROJECT_SOURCE_DIR}/include" FILES ${CXFORM_HEADERS})
 
