@@ -1,8 +1,16 @@
 # Proves from compile_commands.json that a flag is really in force where a test claims it.
 #   cmake -DDB=<compile_commands.json> -DFILE=<regex on "file"> -DFLAGS=<flag;...> -P this
-# Every entry whose file matches FILE must contain each of FLAGS; for a flag -opt=value (or
+#   (or -DOUTPUT=<regex on the command line, e.g. the object's folder>, to select one target's
+#   objects when targets share a source: CMake 3.25 writes no "output" field)
+# Every entry whose file (output) matches must contain each of FLAGS; for a flag -opt=value (or
 # -fname / -fno-name), no later option on the line may override it (CMake appends a linked
 # target's options after a target's own: the last one wins). At least one entry must match.
+if(DEFINED OUTPUT)
+    set(key_field command)
+    set(FILE "${OUTPUT}")
+else()
+    set(key_field file)
+endif()
 foreach(v DB FILE FLAGS)
     if(NOT DEFINED ${v})
         message(FATAL_ERROR "check_compile_commands.cmake: ${v} not set")
@@ -14,7 +22,8 @@ set(matched 0)
 math(EXPR last "${n} - 1")
 foreach(i RANGE ${last})
     string(JSON file GET "${json}" ${i} file)
-    if(NOT file MATCHES "${FILE}")
+    string(JSON key ERROR_VARIABLE no_key GET "${json}" ${i} ${key_field})
+    if(no_key OR NOT key MATCHES "${FILE}")
         continue()
     endif()
     math(EXPR matched "${matched} + 1")

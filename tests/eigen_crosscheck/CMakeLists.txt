@@ -19,6 +19,13 @@ target_compile_options(cxform_transforms_determinism PRIVATE
 target_compile_definitions(cxform_transforms_determinism PRIVATE
     "CXFORM_DETERMINISM_FLAGS=\"-O2 -march=haswell ${cxform_transforms_contract}\"")
 add_test(NAME runtime.transforms_determinism COMMAND cxform_transforms_determinism)
+separate_arguments(cxform_transforms_flags UNIX_COMMAND "-O2 -march=haswell ${cxform_transforms_contract}")
+list(FILTER cxform_transforms_flags EXCLUDE REGEX "^-Xclang$")
+add_test(NAME runtime.transforms_determinism.flags_in_force
+    COMMAND "${CMAKE_COMMAND}" "-DDB=${PROJECT_BINARY_DIR}/compile_commands.json"
+            "-DOUTPUT=CMakeFiles/cxform_transforms_determinism\\.dir/" "-DFLAGS=${cxform_transforms_flags}"
+            -P "${PROJECT_SOURCE_DIR}/cmake/check_compile_commands.cmake")
+set_tests_properties(runtime.transforms_determinism.flags_in_force PROPERTIES LABELS "determinism")
 set_tests_properties(runtime.transforms_determinism PROPERTIES LABELS "runtime;determinism")
 endif()
 

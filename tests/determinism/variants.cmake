@@ -1,0 +1,56 @@
+# The flag sets the determinism suites run under (tests/determinism, tests/determinism_core):
+# each "name|flags", built with exactly those flags last on the compile line (cxform's targets add
+# no option; tests/determinism checks compile_commands.json). The flag sets that cannot keep the
+# bits stop with a named error instead (tests/flags).
+set(cxform_determinism_variants "O0|-O0" "O2|-O2")
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # Plain -ffp-contract=fast makes Clang fuse across statements disregarding pragmas (its
+    # manual): not supported (docs/determinism.md). Its pragma-honouring spelling is tested.
+    set(cxform_fast_contract "-Xclang -ffp-contract=fast-honor-pragmas")
+    # Clang keeps these inside cxform's float_control(precise) regions.
+    list(APPEND cxform_determinism_variants "unsafe_math|-O2 -funsafe-math-optimizations"
+        "rounding_math|-O2 -frounding-math")
+else()
+    set(cxform_fast_contract "-ffp-contract=fast")
+endif()
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+    list(APPEND cxform_determinism_variants
+        "haswell_fast|-O2 -march=haswell ${cxform_fast_contract}" "O3_haswell|-O3 -march=haswell")
+    if(NOT CMAKE_CROSSCOMPILING)
+        list(APPEND cxform_determinism_variants "O3_native|-O3 -march=native")
+    endif()
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
+    # FMA is in AArch64's base instruction set (GCC contracts by default).
+    list(APPEND cxform_determinism_variants "fma_fast|-O2 ${cxform_fast_contract}" "O3|-O3")
+else()
+    message(STATUS "cxform: determinism FMA variants skipped: no FMA flag known for ${CMAKE_SYSTEM_PROCESSOR}")
+endif()
+
+# cxform_add_determinism_variants(<prefix> <source> <define>): one executable and one CTest test
+# `determinism.<prefix><name>` per variant, plus `determinism.<prefix><name>.flags_in_force`
+# proving from compile_commands.json that the variant's flags are on its compile line, unoverridden.
+function(cxform_add_determinism_variants prefix source define)
+    foreach(variant IN LISTS cxform_determinism_variants)
+        string(REPLACE "|" ";" parts "${variant}")
+        list(GET parts 0 name)
+        list(GET parts 1 flags_text)
+        set(target cxform_determinism_${prefix}${name})
+        add_executable(${target} "${source}")
+        target_link_libraries(${target} PRIVATE cxform::cxform cxform_warnings)
+        # After the build type's flags (CMAKE_CXX_FLAGS_<CONFIG>), so they win.
+        target_compile_options(${target} PRIVATE "SHELL:${flags_text}")
+        if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+            # Thousands of values in a few constant expressions (long double costs the most).
+            target_compile_options(${target} PRIVATE -fconstexpr-steps=16777216)
+        endif()
+        target_compile_definitions(${target} PRIVATE "${define}=\"${flags_text}\"")
+        add_test(NAME determinism.${prefix}${name} COMMAND ${target})
+        set_tests_properties(determinism.${prefix}${name} PROPERTIES LABELS "runtime;determinism")
+        separate_arguments(flags UNIX_COMMAND "${flags_text}")
+        list(FILTER flags EXCLUDE REGEX "^-Xclang$")
+        add_test(NAME determinism.${prefix}${name}.flags_in_force
+            COMMAND "${CMAKE_COMMAND}" "-DDB=${PROJECT_BINARY_DIR}/compile_commands.json"
+                    "-DOUTPUT=CMakeFiles/${target}\\.dir/" "-DFLAGS=${flags}" -P "${PROJECT_SOURCE_DIR}/cmake/check_compile_commands.cmake")
+        set_tests_properties(determinism.${prefix}${name}.flags_in_force PROPERTIES LABELS "determinism")
+    endforeach()
+endfunction()
