@@ -5,6 +5,7 @@
 #pragma once
 
 #include <concepts>
+#include <cstddef>
 #include <optional>
 
 #include "angle.hpp"
@@ -83,9 +84,15 @@ template <std::floating_point T, euler_order Order>
 struct euler_angles {
     using value_type = T;
     static constexpr euler_order order = Order;
+    /// Also a 3×3 matrix_like (its to_matrix): usable as a pipeline step or a matrix operand.
+    static constexpr std::size_t row_count = 3;
+    static constexpr std::size_t col_count = 3;
     angle<T> first;
     angle<T> second;
     angle<T> third;
+
+    /// to_matrix(*this).
+    [[nodiscard]] constexpr mat<T, 3, 3> dense() const noexcept;
 };
 
 namespace detail {
@@ -201,6 +208,12 @@ template <std::floating_point T, euler_order O>
                r3 = detail::axis_rotation(O.third, e.third);
     if constexpr (O.frame == euler_frame::intrinsic) return r3 * r2 * r1;
     else return r1 * r2 * r3;
+}
+
+template <std::floating_point T, euler_order Order>
+    requires(is_valid(Order))
+constexpr mat<T, 3, 3> euler_angles<T, Order>::dense() const noexcept {
+    return to_matrix(*this);
 }
 
 /// The unit quaternion of Euler angles (book §8.7.5): the product of the three axis quaternions

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <concepts>
+#include <cstddef>
 #include <limits>
 #include <optional>
 #include <type_traits>
@@ -45,12 +46,28 @@ namespace cxform {
 /// by a, then by b, is the quaternion b * a (q v q⁻¹ nests right to left), while the row-vector
 /// matrices compose left to right: to_matrix(b * a) == to_matrix(a) * to_matrix(b) up to rounding.
 template <std::floating_point T>
+struct quat;
+
+namespace detail {
+template <std::floating_point T>
+constexpr mat<T, 3, 3> quat_dense(const quat<T>& q) noexcept;
+}  // namespace detail
+
+template <std::floating_point T>
 struct quat {
     using value_type = T;
+    /// A unit quaternion is also a 3×3 matrix_like (its to_matrix), so it works wherever a
+    /// rotation matrix does: `v * q` is v * to_matrix(q), `q * m` and `m * q` compose with
+    /// matrices, Hana pipelines and compose() accept it. quat * quat stays the Hamilton product.
+    static constexpr std::size_t row_count = 3;
+    static constexpr std::size_t col_count = 3;
     T w;
     T x;
     T y;
     T z;
+
+    /// to_matrix(*this) (precondition: unit, `quaternion_must_be_unit`).
+    [[nodiscard]] constexpr mat<T, 3, 3> dense() const noexcept { return detail::quat_dense(*this); }
 
     /// Exact component-wise equality (IEEE ==: NaN != NaN, -0 == +0). q and −q are the same
     /// rotation but compare unequal: compare rotations with same_rotation (or their matrices).
@@ -424,6 +441,13 @@ template <std::floating_point T>
     if (!n) return std::nullopt;
     return detail::quat_to_matrix(n->w, n->x, n->y, n->z);
 }
+
+namespace detail {
+template <std::floating_point T>
+constexpr mat<T, 3, 3> quat_dense(const quat<T>& q) noexcept {
+    return to_matrix(q);
+}
+}  // namespace detail
 
 /// The unit quaternion of a rotation matrix (book §8.7.4, row vectors: to_matrix(to_quat(m)) ≈ m),
 /// by the largest-component method, which is accurate for every rotation (near 180° too); the
