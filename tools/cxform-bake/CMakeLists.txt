@@ -43,7 +43,14 @@ if(CXFORM_SANITIZE)
         target_link_options(${t} PRIVATE ${CXFORM_SANITIZER_FLAGS})
     endforeach()
 endif()
-install(TARGETS cxform-bake RUNTIME COMPONENT tools)
+add_executable(cxform::cxform-bake ALIAS cxform-bake)
+# Installed with the package: find_package(cxform) gives the imported executable
+# cxform::cxform-bake and the function cxform_bake() (cmake/CxformBake.cmake), which an
+# add_subdirectory(cxform) build gets from here.
+install(TARGETS cxform-bake EXPORT cxformBakeTargets RUNTIME COMPONENT tools)
+install(EXPORT cxformBakeTargets NAMESPACE cxform:: DESTINATION "${CXFORM_CMAKE_DIR}" COMPONENT tools)
+install(FILES cmake/CxformBake.cmake DESTINATION "${CXFORM_CMAKE_DIR}")
+include(cmake/CxformBake.cmake)
 
 # The README's main job: `cmake --workflow --preset demo` builds this target, which prints a
 # baked header.
@@ -388,3 +395,28 @@ foreach(variant from_chars strtod)
     add_test(NAME bake.unit.parse_number_${variant} COMMAND cxform_bake_parse_${variant})
     set_tests_properties(bake.unit.parse_number_${variant} PROPERTIES LABELS "cli")
 endforeach()
+
+# --- build integration: cxform_bake() from a separate project ----------------------------------
+# Through the installed package (find_package) and through add_subdirectory, with the build step's
+# dependencies checked (tests/consumer/rebake.cmake). Host builds only: the step runs the tool.
+if(NOT CMAKE_CROSSCOMPILING)
+    set(bake_prefix "${CMAKE_CURRENT_BINARY_DIR}/consumer/prefix")
+    add_test(NAME bake.consumer.install
+        COMMAND "${CMAKE_COMMAND}" --install "${PROJECT_BINARY_DIR}" --prefix "${bake_prefix}")
+    find_program(CXFORM_BAKE_CC NAMES cc gcc clang)
+    foreach(way find_package add_subdirectory)
+        if(way STREQUAL "find_package")
+            set(how "-DCMAKE_PREFIX_PATH=${bake_prefix}")
+        else()
+            set(how "-DCXFORM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+        endif()
+        add_test(NAME bake.consumer.${way}
+            COMMAND "${CMAKE_COMMAND}" "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/tests/consumer/project"
+                    "-DBUILD=${CMAKE_CURRENT_BINARY_DIR}/consumer/${way}" "-DGENERATOR=${CMAKE_GENERATOR}"
+                    "-DCXX=${CMAKE_CXX_COMPILER}" "-DCC=${CXFORM_BAKE_CC}" "-DARGS=${how}"
+                    -P "${CMAKE_CURRENT_SOURCE_DIR}/tests/consumer/rebake.cmake")
+        set_tests_properties(bake.consumer.${way} PROPERTIES LABELS "consumer")
+    endforeach()
+    set_tests_properties(bake.consumer.install PROPERTIES FIXTURES_SETUP bake_installed LABELS "consumer")
+    set_tests_properties(bake.consumer.find_package PROPERTIES FIXTURES_REQUIRED bake_installed)
+endif()

@@ -1,0 +1,53 @@
+# Configures and builds the consumer project in BUILD (ARGS: how it finds cxform), runs its app,
+# then checks the build step's dependencies: a rebuild with nothing changed does not re-bake; a
+# changed expression and a changed input re-bake, and the app sees the new data.
+# Variables: SOURCE (the project), BUILD, GENERATOR, CXX, CC, ARGS (a ;-list), EMULATOR.
+file(REMOVE_RECURSE "${BUILD}")
+file(MAKE_DIRECTORY "${BUILD}")
+file(COPY "${SOURCE}/mesh.obj" DESTINATION "${BUILD}/input")
+set(mesh "${BUILD}/input/mesh.obj")
+function(step what)
+    execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+    endif()
+    set(out "${out}" PARENT_SCOPE)
+endfunction()
+function(configure expr)
+    step("configure" "${CMAKE_COMMAND}" -S "${SOURCE}" -B "${BUILD}/b" -G "${GENERATOR}"
+         "-DCMAKE_CXX_COMPILER=${CXX}" "-DCMAKE_C_COMPILER=${CC}" "-DBAKE_INPUT=${mesh}" "-DBAKE_EXPRESSION=${expr}" ${ARGS})
+endfunction()
+function(build_and_run)
+    step("build" "${CMAKE_COMMAND}" --build "${BUILD}/b")
+    set(build_out "${out}" PARENT_SCOPE)
+    step("app" ${EMULATOR} "${BUILD}/b/app")
+    set(app_out "${out}" PARENT_SCOPE)
+endfunction()
+
+configure("rotation_z(90deg) * translation(0, 0, 1)")
+build_and_run()
+if(NOT app_out MATCHES "first position: 0x0p\\+0 0x0p\\+0 0x1p\\+0; 12 vertices, 18 indices\n")
+    message(FATAL_ERROR "unexpected app output: ${app_out}")
+endif()
+message(STATUS "baked and ran: ${app_out}")
+
+build_and_run()
+if(build_out MATCHES "cxform-bake:")
+    message(FATAL_ERROR "a rebuild with nothing changed baked again:\n${build_out}")
+endif()
+
+configure("translation(1, 2, 3)")
+build_and_run()
+if(NOT build_out MATCHES "cxform-bake: baked/mesh_bin.h" OR NOT app_out MATCHES "first position: 0x1p\\+0 0x1p\\+1 0x1\\.8p\\+1;")
+    message(FATAL_ERROR "a changed expression did not re-bake:\n${build_out}\n${app_out}")
+endif()
+message(STATUS "new expression re-baked: ${app_out}")
+
+file(READ "${mesh}" text)
+string(REPLACE "v 0 0 0\n" "v 0.5 0 0\n" text "${text}")
+file(WRITE "${mesh}" "${text}")
+build_and_run()
+if(NOT app_out MATCHES "first position: 0x1\\.8p\\+0 0x1p\\+1 0x1\\.8p\\+1;")
+    message(FATAL_ERROR "a changed input did not re-bake:\n${build_out}\n${app_out}")
+endif()
+message(STATUS "new input re-baked: ${app_out}")
