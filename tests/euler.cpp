@@ -46,7 +46,7 @@ void order_round_trips(int trials, long double& worst_matrix, long double& worst
         const auto r = to_euler<O>(m);
         const long double em = cxform_test::max_error_eps(to_matrix(r), widen(m));
         worst_matrix = std::fmax(worst_matrix, em);
-        REQUIRE(em <= 16);
+        REQUIRE(em <= 8);
         // Canonical ranges.
         REQUIRE(std::fabs(static_cast<double>(r.first.radians())) <= pi + 1e-15);
         REQUIRE(std::fabs(static_cast<double>(r.third.radians())) <= pi + 1e-15);

@@ -144,7 +144,7 @@ struct three_angles {
 // matrix with axis k reflected (entries with one index k negated), which keeps β ∈ [0°, 180°].
 // β from an accurate pair (never asin or acos alone); α from the entries that carry it; γ from
 // row j of C_i(α)ᵀ C, which keeps the three angles consistent even close to gimbal lock. At gimbal
-// lock (cos β below 8 ε for Tait–Bryan, sin β for proper Euler) γ = 0 and α takes the whole
+// lock (cos β below 2 ε for Tait–Bryan, sin β for proper Euler) γ = 0 and α takes the whole
 // remaining turn: the book's choice for heading-pitch-bank (bank = 0).
 template <class T>
 constexpr three_angles<T> decompose_intrinsic(const mat<T, 3, 3>& m, int i, int j, bool proper) noexcept {
@@ -155,7 +155,7 @@ constexpr three_angles<T> decompose_intrinsic(const mat<T, 3, 3>& m, int i, int 
         const T e = m.rows[c].elems[r];
         return flip_k && ((r == k) != (c == k)) ? -e : e;
     };
-    constexpr T lock = T(8) * std::numeric_limits<T>::epsilon();
+    constexpr T lock = T(2) * std::numeric_limits<T>::epsilon();
     angle<T> alpha, beta, gamma;
     T cg_a, sg_a;  // filled below unless locked
     bool locked;
@@ -230,7 +230,7 @@ template <std::floating_point T, euler_order O>
 /// The Euler angles in order O of a rotation matrix (row vectors; book §8.7.2 generalised), in the
 /// canonical ranges: for Tait–Bryan orders the middle angle in [−90°, 90°] and the others in
 /// (−180°, 180°]; for proper Euler orders the middle angle in [0°, 180°]. Gimbal lock (middle
-/// angle ±90° Tait–Bryan, 0° or 180° proper, within 8 ε): the last rotation of the intrinsic
+/// angle ±90° Tait–Bryan, 0° or 180° proper, within 2 ε): the last rotation of the intrinsic
 /// sequence is 0 and the first takes the whole remaining turn (the book's bank = 0). An angle
 /// that comes out an exact multiple of 90° (an entry exactly 0) is returned in degrees, exactly,
 /// so to_matrix(to_euler<O>(m)) == m bit for bit for matrices of quarter turns; others are in

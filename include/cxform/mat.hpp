@@ -154,6 +154,34 @@ template <scalar T, std::size_t R, matrix_like M>
     return detail::row_times(v, d, std::make_index_sequence<M::col_count>{});
 }
 
+/// What a wrong product says. A product whose sizes or scalar types do not fit selects one of the
+/// declarations below instead of failing overload resolution: its return type is one of these
+/// class templates, declared and never defined, so the call does not compile and the first (and
+/// only) error names the mistake with its numbers, e.g. `incomplete type
+/// cxform::diagnostics::vector_size_must_equal_matrix_rows<2, 3>` for vec2d * rotation_z(θ),
+/// instead of a list of every operator* cxform has. Where nothing calls the product (a
+/// `requires { v * m; }`, a concept) it is as ill-formed as before: such checks stay false.
+namespace diagnostics {
+/// v * M for row vectors (v' = v M): M needs as many rows as v has components.
+template <std::size_t VectorSize, std::size_t MatrixRows>
+struct vector_size_must_equal_matrix_rows;
+/// M * v for column vectors: M needs as many columns as v has components.
+template <std::size_t MatrixColumns, std::size_t VectorSize>
+struct matrix_columns_must_equal_vector_size;
+/// A product needs one scalar type on both sides: cxform::cast<T>(x) converts explicitly.
+template <class Left, class Right>
+struct vector_and_matrix_must_have_the_same_scalar_type;
+}  // namespace diagnostics
+
+template <scalar T, std::size_t R, matrix_like M>
+    requires(M::row_count != R)
+diagnostics::vector_size_must_equal_matrix_rows<R, M::row_count> operator*(const vec<T, R>& v,
+                                                                           const M& m) noexcept;
+template <scalar T, std::size_t R, matrix_like M>
+    requires(M::row_count == R && !std::same_as<typename M::value_type, T>)
+diagnostics::vector_and_matrix_must_have_the_same_scalar_type<T, typename M::value_type> operator*(
+    const vec<T, R>& v, const M& m) noexcept;
+
 /// Matrix times column vector (the column-vector convention): element i is dot(row i, v).
 template <matrix_like M, scalar T, std::size_t C>
     requires(M::col_count == C && std::same_as<typename M::value_type, T>)
@@ -163,6 +191,14 @@ template <matrix_like M, scalar T, std::size_t C>
     for (std::size_t i = 0; i < M::row_count; ++i) r.elems[i] = dot(d.rows[i], v);
     return r;
 }
+template <matrix_like M, scalar T, std::size_t C>
+    requires(M::col_count != C)
+diagnostics::matrix_columns_must_equal_vector_size<M::col_count, C> operator*(
+    const M& m, const vec<T, C>& v) noexcept;
+template <matrix_like M, scalar T, std::size_t C>
+    requires(M::col_count == C && !std::same_as<typename M::value_type, T>)
+diagnostics::vector_and_matrix_must_have_the_same_scalar_type<typename M::value_type, T> operator*(
+    const M& m, const vec<T, C>& v) noexcept;
 
 /// Matrix product. With row vectors, v * (A * B) == (v * A) * B: A applies first.
 template <matrix_like A, matrix_like B>

@@ -165,6 +165,36 @@ template <std::floating_point T>
     return detail::rotation_about(x, y, z, sc.cos, sc.sin);
 }
 
+namespace diagnostics {
+/// rotation(n, θ) / rotate(v, n, θ): the angle has another scalar type than the axis, e.g. a vec3f
+/// axis with 30_deg (angle<double>): write 30_degf, or degrees(30.0f), or use a vec3d axis.
+template <class AxisScalar, class AngleScalar>
+struct angle_scalar_type_must_match_axis_use_30_degf_for_float;
+/// A bare number where an angle is wanted: write degrees(x), radians(x), or a literal (30_deg).
+template <class Number>
+struct angle_must_be_an_angle_write_degrees_x_or_radians_x;
+template <class A>
+concept not_an_angle = std::is_arithmetic_v<A>;
+}  // namespace diagnostics
+
+// The mistakes, as declarations whose return type names them (see diagnostics in mat.hpp): a
+// wrong angle selects one of these, so the one error says what to write.
+template <std::floating_point T, class U>
+    requires(!std::same_as<T, U>)
+diagnostics::angle_scalar_type_must_match_axis_use_30_degf_for_float<T, U> rotation(
+    const vec<T, 3>& n, const angle<U>& theta) noexcept;
+template <std::floating_point T, diagnostics::not_an_angle A>
+diagnostics::angle_must_be_an_angle_write_degrees_x_or_radians_x<A> rotation(const vec<T, 3>& n,
+                                                                             const A& theta) noexcept;
+template <diagnostics::not_an_angle A>
+diagnostics::angle_must_be_an_angle_write_degrees_x_or_radians_x<A> rotation(const A& theta) noexcept;
+template <diagnostics::not_an_angle A>
+diagnostics::angle_must_be_an_angle_write_degrees_x_or_radians_x<A> rotation_x(const A& theta) noexcept;
+template <diagnostics::not_an_angle A>
+diagnostics::angle_must_be_an_angle_write_degrees_x_or_radians_x<A> rotation_y(const A& theta) noexcept;
+template <diagnostics::not_an_angle A>
+diagnostics::angle_must_be_an_angle_write_degrees_x_or_radians_x<A> rotation_z(const A& theta) noexcept;
+
 /// rotation(normalize(axis), theta) for an untrusted axis, or nullopt when the axis is zero or
 /// not finite (a huge or tiny but finite axis is scaled by a power of two first, and works).
 /// Never traps (a NaN angle gives a NaN matrix at run

@@ -35,3 +35,15 @@ cxform_add_static_test("${CMAKE_CURRENT_SOURCE_DIR}/using_namespace.cpp" NAME hy
     FLAGS -fno-builtin)
 cxform_add_static_test("${CMAKE_CURRENT_SOURCE_DIR}/using_namespace_cmath.cpp"
     NAME hygiene.using_namespace_cmath FLAGS -fno-builtin)
+
+# Short diagnostics for the common mistakes (issue 16): the first error of each case says what is
+# wrong in the user's terms (its EXPECT line) and the whole diagnostic fits in 40 lines on the
+# project's compiler. The cases are compile-fail tests too (static_tests/fail).
+foreach(case vec_times_wrong_size_matrix vec_times_other_scalar_matrix matrix_times_wrong_size_vector
+             rotation_float_axis_double_angle rotation_bare_number)
+    add_test(NAME "diagnostics.short.${case}"
+        COMMAND "${CMAKE_COMMAND}" "-DSOURCE=${PROJECT_SOURCE_DIR}/static_tests/fail/${case}.cpp"
+                "-DCOMMAND=${CXFORM_STATIC_COMPILE}" -DMAX_LINES=40
+                -P "${PROJECT_SOURCE_DIR}/cmake/check_diagnostic_length.cmake")
+    set_tests_properties("diagnostics.short.${case}" PROPERTIES LABELS "compile-fail")
+endforeach()
