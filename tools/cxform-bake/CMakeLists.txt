@@ -30,15 +30,24 @@ function(cxform_bake_host_headers out)
     set(${out} "${dirs}" PARENT_SCOPE)
 endfunction()
 cxform_bake_host_headers(cxform_bake_cli11 "CLI=CLI/CLI.hpp=libcli11-dev")
+# glTF: Debian's tinygltf used header-only (its implementation compiled here, for this C++
+# library and target), with nlohmann/json.
+cxform_bake_host_headers(cxform_bake_gltf "tiny_gltf.h=tiny_gltf.h=libtinygltf-dev"
+    "nlohmann=nlohmann/json.hpp=nlohmann-json3-dev")
+add_library(cxform_bake_tinygltf STATIC src/tinygltf.cpp)
+target_include_directories(cxform_bake_tinygltf SYSTEM PUBLIC ${cxform_bake_gltf})
+target_compile_features(cxform_bake_tinygltf PUBLIC cxx_std_20)
+set(cxform_bake_gltf_defs TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
+target_compile_definitions(cxform_bake_tinygltf PUBLIC ${cxform_bake_gltf_defs})
 
-add_library(cxform_bake_core STATIC src/expression.cpp src/obj.cpp src/core.cpp)
+add_library(cxform_bake_core STATIC src/expression.cpp src/obj.cpp src/gltf.cpp src/core.cpp)
 target_include_directories(cxform_bake_core PUBLIC src)
-target_link_libraries(cxform_bake_core PUBLIC cxform::cxform PRIVATE cxform_warnings)
+target_link_libraries(cxform_bake_core PUBLIC cxform::cxform cxform_bake_tinygltf PRIVATE cxform_warnings)
 add_executable(cxform-bake src/main.cpp)
 target_include_directories(cxform-bake SYSTEM PRIVATE ${cxform_bake_cli11})
 target_link_libraries(cxform-bake PRIVATE cxform_bake_core cxform_warnings)
 if(CXFORM_SANITIZE)
-    foreach(t cxform_bake_core cxform-bake)
+    foreach(t cxform_bake_core cxform_bake_tinygltf cxform-bake)
         target_compile_options(${t} PRIVATE ${CXFORM_SANITIZER_FLAGS})
         target_link_options(${t} PRIVATE ${CXFORM_SANITIZER_FLAGS})
     endforeach()
@@ -67,8 +76,11 @@ check_cxx_source_compiles("#include <version>\n#ifndef _LIBCPP_VERSION\n#error\n
     CXFORM_BAKE_LIBCXX)
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND NOT CXFORM_BAKE_LIBCXX AND NOT CMAKE_CROSSCOMPILING)
     set(CXFORM_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
-    add_executable(cxform_bake_fuzz fuzz/fuzz_bake.cpp src/expression.cpp src/obj.cpp src/core.cpp)
+    add_executable(cxform_bake_fuzz fuzz/fuzz_bake.cpp src/expression.cpp src/obj.cpp src/gltf.cpp src/core.cpp
+                   src/tinygltf.cpp)
     target_include_directories(cxform_bake_fuzz PRIVATE src)
+    target_include_directories(cxform_bake_fuzz SYSTEM PRIVATE ${cxform_bake_gltf})
+    target_compile_definitions(cxform_bake_fuzz PRIVATE ${cxform_bake_gltf_defs})
     target_link_libraries(cxform_bake_fuzz PRIVATE cxform::cxform cxform_warnings)
     target_compile_options(cxform_bake_fuzz PRIVATE ${CXFORM_FUZZ_FLAGS} -g -O1)
     target_link_options(cxform_bake_fuzz PRIVATE ${CXFORM_FUZZ_FLAGS})
@@ -194,6 +206,34 @@ cxform_bake_test(obj_zero_index RC 1 ERR "zero_index\\.obj:4: error: face index 
 cxform_bake_test(obj_short_face RC 1 ERR "short_face\\.obj:3: error: 'f' needs at least 3 corners, found 2"
     ARGS --mesh "${inputs}/short_face.obj" "identity()")
 
+# glTF 2.0 scenes (tests/inputs/gltf/, made by make_scene.py): the node hierarchy composed (TRS with
+# a quaternion, a column-major matrix), float and normalized-integer accessors, .gltf + .bin and
+# .glb. Checked by hand: node "base" (scale 2, a quarter turn about y, translation (1, 2, 3)) maps
+# the quad's (-1, -1, 0) to (1, 0, 5) and its normal (0, 0, 1) to (1, 0, 0); "arm" (scale z by 0.5,
+# then y + 4, then base's) maps (0, 0.25, 0.1) to (1.1, 10.5, 3).
+set(gltf "${inputs}/gltf")
+cxform_bake_test(golden_gltf_c GOLDEN "${golden}/scene_float.h" ERR "primitive 1: points or lines \\(mode 1\\) skipped"
+    ARGS -n scene --mesh "${gltf}/scene.gltf" "identity()")
+cxform_bake_test(golden_glb_c GOLDEN "${golden}/scene_float.h" ARGS -n scene --mesh "${gltf}/scene.glb" "identity()")
+cxform_bake_test(golden_gltf_per_node_json JSON GOLDEN "${golden}/scene_per_node_double.json"
+    ARGS -f json -t double -n scene --per-node --mesh "${gltf}/scene.gltf" "identity()")
+cxform_bake_test(golden_gltf_quantized_json JSON GOLDEN "${golden}/quantized_float.json"
+    ARGS -f json -n q --mesh "${gltf}/quantized.gltf" "identity()")
+cxform_bake_test(gltf_points RC 2 ERR "--points applies to OBJ" ARGS --points --mesh "${gltf}/scene.gltf" "identity()")
+cxform_bake_test(per_node_obj RC 2 ERR "--per-node applies to glTF" ARGS --per-node --mesh "${inputs}/cube.obj" "identity()")
+cxform_bake_test(gltf_bad_bounds RC 1 ERR "bad_bounds\\.gltf: error: node 'q', mesh 0, primitive 0's POSITION: the accessor's data lie outside its buffer"
+    ARGS --mesh "${gltf}/bad_bounds.gltf" "identity()")
+cxform_bake_test(gltf_cycle RC 1 ERR "cycle\\.gltf: error: node 'a' is its own ancestor" ARGS --mesh "${gltf}/cycle.gltf" "identity()")
+cxform_bake_test(gltf_not_affine RC 1 ERR "perspective\\.gltf: error: node 'q': the matrix is not affine"
+    ARGS --mesh "${gltf}/perspective.gltf" "identity()")
+cxform_bake_test(gltf_bad_rotation RC 1 ERR "bad_rotation\\.gltf: error: node 'q': the rotation is not a unit quaternion"
+    ARGS --mesh "${gltf}/bad_rotation.gltf" "identity()")
+cxform_bake_test(gltf_bad_index RC 1 ERR "bad_index\\.gltf: error: node 'q', mesh 0, primitive 0: index 7 is out of range \\(3 vertices\\)"
+    ARGS --mesh "${gltf}/bad_index.gltf" "identity()")
+cxform_bake_test(gltf_truncated RC 1 ERR "truncated\\.gltf: error: not a valid glTF 2\\.0 file"
+    ARGS --mesh "${gltf}/truncated.gltf" "identity()")
+cxform_bake_test(gltf_empty RC 1 ERR "empty\\.obj\\.glb: error: the file is empty" ARGS --mesh "${inputs}/empty.obj.glb" "identity()")
+
 # Bad expressions: exit 1, a message, the expression and a caret under the offending column.
 cxform_bake_test(non_unit_axis RC 1
     ERR "1:10: error: rotation: the axis \\(1, 1, 0\\) is not unit length.*write normalize\\(axis\\(1, 1, 0\\)\\)\n  rotation\\(axis\\(1, 1, 0\\), 30deg\\)\n           \\^"
@@ -294,6 +334,14 @@ cxform_bake_verify(indexed_float --mesh "${inputs}/indexed.obj"
 cxform_bake_verify(indexed_interleaved_double -t double --layout interleaved --mesh "${inputs}/indexed.obj"
     "reflection(normalize(axis(1, 1, 0))) * scale(0.5, 3, 1.5)")
 cxform_bake_verify(indexed_q15 -t q15 --mesh "${inputs}/indexed.obj" "scale(0.25, 0.25, 0.25) * rotation_y(30deg)")
+# glTF: every vertex checked against the compiler's composition of the node hierarchy (the nodes'
+# TRS with cxform::quat / matrix, parents', times the expression).
+cxform_bake_verify(gltf_float --mesh "${gltf}/scene.gltf" "rotation(normalize(axis(1, 2, 2)), 40deg) * scale(2, 1, 0.5)")
+cxform_bake_verify(gltf_double_interleaved -t double --layout interleaved --mesh "${gltf}/scene.glb"
+    "rotation(normalize(axis(1, 2, 2)), 40deg) * scale(2, 1, 0.5)")
+cxform_bake_verify(gltf_per_node --per-node --mesh "${gltf}/scene.gltf" "shear_xy(0.25, 0.5) * translation(1, 2, 3)")
+cxform_bake_verify(gltf_q15 -t q15 --mesh "${gltf}/scene.gltf" "scale(0.05, 0.05, 0.05)")
+cxform_bake_verify(gltf_quantized --mesh "${gltf}/quantized.gltf" "scale(2, 1, 1)")
 # A symbol named like the check's own locals (-n transform, -n normal_matrix): the check must
 # still compare the baked data (named `::transform`), so a tampered header fails to compile.
 cxform_bake_verify(transform --mesh "${inputs}/cube.obj" "scale(2, 2, 1)")

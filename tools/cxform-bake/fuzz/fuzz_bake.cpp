@@ -1,6 +1,6 @@
 // libFuzzer target for cxform-bake's input handling: the expression parser and evaluator (in
-// every element type and output format) and the OBJ reader (faces, uvs, groups; both layouts, with
-// and without faces required). The first input byte chooses what is fuzzed; the rest is the input. Bad input must end in input_error; anything else (a crash, a
+// every element type and output format), the OBJ reader (faces, uvs, groups; both layouts, with
+// and without faces required) and the glTF reader (JSON with data URIs, or .glb bytes). The first input byte chooses what is fuzzed; the rest is the input. Bad input must end in input_error; anything else (a crash, a
 // sanitizer report, an abort from a violated cxform precondition, another exception) is a bug.
 #include <cstddef>
 #include <cstdint>
@@ -28,6 +28,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             memory_source source(input);
             const mesh_input mesh{&source, "fuzz.obj", mesh_kind::obj};
             (void)bake(opt, "rotation(axis(0.6, 0.8, 0), 30deg) * scale(0.5, 0.25, 0.125)", &mesh, warnings);
+        } else if (mode & 0x40) {
+            // glTF mode: the scene's node transforms composed with a fixed transform.
+            opt.points = false;
+            memory_source source(input);
+            const mesh_input mesh{&source, "fuzz.gltf", mesh_kind::gltf};
+            (void)bake(opt, "rotation_y(30deg) * scale(0.5, 0.25, 0.125)", &mesh, warnings);
         } else {
             (void)bake(opt, input, nullptr, warnings);
         }

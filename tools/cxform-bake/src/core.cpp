@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core.hpp"
+#include "gltf.hpp"
 #include "obj.hpp"
 
 namespace cxform_bake {
@@ -158,8 +159,11 @@ struct result {
     std::vector<S> positions, normals, uvs;          // 3, 3 and 2 per vertex
     std::vector<std::uint32_t> indices;
     std::vector<mesh_group> groups;
-    // cpp format only: the inputs (in T) per output entry, for the CXFORM_BAKE_VERIFY checks.
+    // cpp format only: the inputs (in T) per output entry, for the CXFORM_BAKE_VERIFY checks; for
+    // a glTF scene the C++ transform of each part (node * expression) and each vertex's part.
     std::vector<T> in_positions, in_normals, in_uvs;
+    std::vector<std::string> part_transforms;
+    std::vector<std::uint32_t> vertex_part;
 };
 
 /// Collects warnings, at most `max_lines` of them (then one summary line).
@@ -233,6 +237,88 @@ constexpr const char* axis_names[3][3] = {
     {"the transformed normal's x", "the transformed normal's y", "the transformed normal's z"},
     {"the uv's u", "the uv's v", ""}};
 
+// Transforms one mesh by `transform` and appends its vertices (and indices, not yet offset) to r,
+// with r.has_normals / r.has_uvs saying which attributes to emit. `file`: where, for errors.
+template <class T, class Q>
+void add_part(result<T, typename storage<T, Q>::type>& r, const cxform::affine<T, 3>& transform, obj_mesh<T>& m,
+              const std::string& file, bool cpp, warning_log& warnings) {
+    using S = typename storage<T, Q>::type;
+    // Every position and normal of the file is transformed once, then gathered per vertex.
+    const std::size_t nv = m.v.size() / 3, nn = m.vn.size() / 3, nt = m.vt.size() / 2;
+    auto line_of = [](const std::vector<std::uint32_t>& lines, std::size_t k) -> std::size_t {
+        return k < lines.size() ? lines[k] : 0;
+    };
+    std::vector<S> tp(3 * nv), tn;
+    for (std::size_t k = 0; k < nv; ++k) {
+        const cxform::point<T, 3> p{m.v[3 * k], m.v[3 * k + 1], m.v[3 * k + 2]};
+        const auto q = cxform::transform_point(p, transform);
+        check_finite(q.coords, file, line_of(m.v_line, k), "position");
+        for (std::size_t i = 0; i < 3; ++i)
+            tp[3 * k + i] = store<T, Q>(q[i], axis_names[0][i], &warnings, file, line_of(m.v_line, k));
+    }
+    const bool normals = r.has_normals;
+    if (normals) {
+        if (!(cxform::determinant(transform.linear) != T(0)))
+            fail_at(file, line_of(m.vn_line, 0), "the transform is singular (e.g. a projection): the mesh's normals have no image");
+        const auto nm = cxform::normal_matrix(transform);
+        tn.resize(3 * nn);
+        for (std::size_t k = 0; k < nn; ++k) {
+            const std::size_t line = line_of(m.vn_line, k);
+            const cxform::vec<T, 3> n{m.vn[3 * k], m.vn[3 * k + 1], m.vn[3 * k + 2]};
+            if (!cxform::try_normalize(n * nm)) fail_at(file, line, "the normal is zero or overflows after the transform");
+            const auto q = cxform::apply_normal_matrix(cxform::normal<T, 3>(n), nm);
+            check_finite(q.coords, file, line, "normal");
+            for (std::size_t i = 0; i < 3; ++i) tn[3 * k + i] = store<T, Q>(q[i], axis_names[1][i], &warnings, file, line);
+        }
+    }
+    if (r.points) {
+        r.vertex_count = nv;
+        r.normal_count = normals ? nn : 0;
+        r.positions = std::move(tp);
+        r.normals = std::move(tn);
+        if (cpp) {
+            r.in_positions = m.v;
+            r.in_normals = m.vn;
+        }
+        return;
+    }
+    // Indexed: one vertex per distinct (v, vt, vn) of the faces.
+    const bool uvs = r.has_uvs;
+    const std::size_t n = m.corners.size(), at = r.vertex_count;
+    r.vertex_count += n;
+    r.positions.resize(3 * r.vertex_count);
+    if (normals) r.normals.resize(3 * r.vertex_count);
+    if (uvs) r.uvs.resize(2 * r.vertex_count);
+    std::vector<S> tuv;
+    if (uvs) {
+        tuv.resize(2 * nt);
+        for (std::size_t k = 0; k < nt; ++k)
+            for (std::size_t i = 0; i < 2; ++i) tuv[2 * k + i] = store<T, Q>(m.vt[2 * k + i], axis_names[2][i], &warnings, file, 0);
+    }
+    if (cpp) {
+        r.in_positions.resize(3 * r.vertex_count);
+        if (normals) r.in_normals.resize(3 * r.vertex_count);
+        if (uvs) r.in_uvs.resize(2 * r.vertex_count);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+        const auto& c = m.corners[k];
+        const std::size_t o = at + k;
+        for (std::size_t i = 0; i < 3; ++i) r.positions[3 * o + i] = tp[3 * c.v + i];
+        if (normals)
+            for (std::size_t i = 0; i < 3; ++i) r.normals[3 * o + i] = tn[3 * c.vn + i];
+        if (uvs)
+            for (std::size_t i = 0; i < 2; ++i) r.uvs[2 * o + i] = tuv[2 * c.vt + i];
+        if (cpp) {
+            for (std::size_t i = 0; i < 3; ++i) r.in_positions[3 * o + i] = m.v[3 * c.v + i];
+            if (normals)
+                for (std::size_t i = 0; i < 3; ++i) r.in_normals[3 * o + i] = m.vn[3 * c.vn + i];
+            if (uvs)
+                for (std::size_t i = 0; i < 2; ++i) r.in_uvs[2 * o + i] = m.vt[2 * c.vt + i];
+        }
+    }
+    r.indices.insert(r.indices.end(), m.indices.begin(), m.indices.end());
+}
+
 // T: the evaluation type (float, double); Q: void for floating output, else the fixed type.
 template <class T, class Q>
 result<T, typename storage<T, Q>::type> compute(const options& opt, std::string_view expression,
@@ -257,6 +343,52 @@ result<T, typename storage<T, Q>::type> compute(const options& opt, std::string_
     if (!mesh) return r;
     r.mesh = true;
     r.points = opt.points;
+    const bool cpp = opt.format == output_format::cpp;
+    if (mesh->kind == mesh_kind::gltf) {
+        if (opt.points) fail_at(mesh->file, 0, "--points applies to OBJ files only");
+        std::string notes;
+        auto parts = read_gltf<T>(*mesh->source, mesh->file, notes);
+        for (std::size_t b = 0, e; (e = notes.find('\n', b)) != std::string::npos; b = e + 1)
+            warnings.add(mesh->file + ": " + notes.substr(b, e - b));
+        bool first = true;
+        for (std::size_t k = 0; k < parts.size(); ++k) {
+            auto& part = parts[k];
+            if (!first && (part.mesh.has_normals != r.has_normals || part.mesh.has_uvs != r.has_uvs)) {
+                // One vertex layout for the whole scene: drop what not every primitive has.
+                warnings.add(mesh->file + ": " + part.name + " has " + (part.mesh.has_normals ? "" : "no ") + "normals and " +
+                             (part.mesh.has_uvs ? "" : "no ") + "uvs, unlike the first primitive: baked without the "
+                             "attributes not every primitive has");
+            }
+            if (first) {
+                r.has_normals = part.mesh.has_normals;
+                r.has_uvs = part.mesh.has_uvs;
+                first = false;
+            } else {
+                r.has_normals = r.has_normals && part.mesh.has_normals;
+                r.has_uvs = r.has_uvs && part.mesh.has_uvs;
+            }
+        }
+        for (std::size_t k = 0; k < parts.size(); ++k) {
+            auto& part = parts[k];
+            part.mesh.has_normals = r.has_normals;
+            part.mesh.has_uvs = r.has_uvs;
+            const auto transform = opt.per_node ? ev.transform : part.node * ev.transform;
+            if (!(cxform::is_finite(transform.translation) && cxform::is_finite(transform.linear[0]) &&
+                  cxform::is_finite(transform.linear[1]) && cxform::is_finite(transform.linear[2])))
+                fail_at(mesh->file, 0, part.name + ": the node's transform times the expression overflows");
+            if (cpp) {
+                r.part_transforms.push_back(opt.per_node ? std::string("transform") : "(" + part.node_cpp + " * transform)");
+            }
+            const std::size_t base = r.vertex_count;
+            const std::size_t first_index = r.indices.size();
+            add_part<T, Q>(r, transform, part.mesh, mesh->file + ": " + part.name, cpp, warnings);
+            for (std::size_t i = first_index; i < r.indices.size(); ++i) r.indices[i] += static_cast<std::uint32_t>(base);
+            r.groups.push_back({part.name, first_index, r.indices.size() - first_index});
+            if (cpp) r.vertex_part.resize(r.vertex_count, static_cast<std::uint32_t>(k));
+        }
+        if (r.vertex_count == 0) fail_at(mesh->file, 0, "the scene has no triangles to bake");
+        return r;
+    }
     const std::string& file = mesh->file;
     obj_mesh<T> m = read_obj<T>(*mesh->source, file);
     if (m.v.empty()) fail_at(file, 0, "the mesh is empty: it has no vertices ('v' lines)");
@@ -268,79 +400,9 @@ result<T, typename storage<T, Q>::type> compute(const options& opt, std::string_
                      (m.polygons_over_4 == 1 ? " face" : " faces") +
                      " with more than 4 corners triangulated as a fan (correct for convex polygons)");
     if (m.ignored_colours) warnings.add(file + ": vertex colours (v x y z r g b) are not baked");
-    const bool cpp = opt.format == output_format::cpp;
-
-    // Every position and normal of the file is transformed once, then gathered per vertex.
-    const std::size_t nv = m.v.size() / 3, nn = m.vn.size() / 3, nt = m.vt.size() / 2;
-    std::vector<S> tp(3 * nv), tn;
-    for (std::size_t k = 0; k < nv; ++k) {
-        const cxform::point<T, 3> p{m.v[3 * k], m.v[3 * k + 1], m.v[3 * k + 2]};
-        const auto q = cxform::transform_point(p, ev.transform);
-        check_finite(q.coords, file, m.v_line[k], "position");
-        for (std::size_t i = 0; i < 3; ++i)
-            tp[3 * k + i] = store<T, Q>(q[i], axis_names[0][i], &warnings, file, m.v_line[k]);
-    }
-    const bool normals = opt.points ? nn > 0 : m.has_normals;
-    if (normals) {
-        if (!(cxform::determinant(ev.transform.linear) != T(0)))
-            fail_at(file, m.vn_line[0], "the transform is singular (e.g. a projection): the mesh's normals have no image");
-        const auto nm = cxform::normal_matrix(ev.transform);
-        tn.resize(3 * nn);
-        for (std::size_t k = 0; k < nn; ++k) {
-            const std::size_t line = m.vn_line[k];
-            const cxform::vec<T, 3> n{m.vn[3 * k], m.vn[3 * k + 1], m.vn[3 * k + 2]};
-            if (!cxform::try_normalize(n * nm)) fail_at(file, line, "the normal is zero or overflows after the transform");
-            const auto q = cxform::apply_normal_matrix(cxform::normal<T, 3>(n), nm);
-            check_finite(q.coords, file, line, "normal");
-            for (std::size_t i = 0; i < 3; ++i) tn[3 * k + i] = store<T, Q>(q[i], axis_names[1][i], &warnings, file, line);
-        }
-    }
-    r.has_normals = normals;
-    if (opt.points) {
-        r.vertex_count = nv;
-        r.normal_count = normals ? nn : 0;
-        r.positions = std::move(tp);
-        r.normals = std::move(tn);
-        if (cpp) {
-            r.in_positions = m.v;
-            r.in_normals = m.vn;
-        }
-        return r;
-    }
-    // Indexed: one vertex per distinct (v, vt, vn) of the faces.
-    r.has_uvs = m.has_uvs;
-    const std::size_t n = m.corners.size();
-    r.vertex_count = n;
-    r.positions.resize(3 * n);
-    if (normals) r.normals.resize(3 * n);
-    if (m.has_uvs) r.uvs.resize(2 * n);
-    std::vector<S> tuv;
-    if (m.has_uvs) {
-        tuv.resize(2 * nt);
-        for (std::size_t k = 0; k < nt; ++k)
-            for (std::size_t i = 0; i < 2; ++i) tuv[2 * k + i] = store<T, Q>(m.vt[2 * k + i], axis_names[2][i], &warnings, file, 0);
-    }
-    if (cpp) {
-        r.in_positions.resize(3 * n);
-        if (normals) r.in_normals.resize(3 * n);
-        if (m.has_uvs) r.in_uvs.resize(2 * n);
-    }
-    for (std::size_t k = 0; k < n; ++k) {
-        const auto& c = m.corners[k];
-        for (std::size_t i = 0; i < 3; ++i) r.positions[3 * k + i] = tp[3 * c.v + i];
-        if (normals)
-            for (std::size_t i = 0; i < 3; ++i) r.normals[3 * k + i] = tn[3 * c.vn + i];
-        if (m.has_uvs)
-            for (std::size_t i = 0; i < 2; ++i) r.uvs[2 * k + i] = tuv[2 * c.vt + i];
-        if (cpp) {
-            for (std::size_t i = 0; i < 3; ++i) r.in_positions[3 * k + i] = m.v[3 * c.v + i];
-            if (normals)
-                for (std::size_t i = 0; i < 3; ++i) r.in_normals[3 * k + i] = m.vn[3 * c.vn + i];
-            if (m.has_uvs)
-                for (std::size_t i = 0; i < 2; ++i) r.in_uvs[2 * k + i] = m.vt[2 * c.vt + i];
-        }
-    }
-    r.indices = std::move(m.indices);
+    r.has_normals = opt.points ? !m.vn.empty() : m.has_normals;
+    r.has_uvs = !opt.points && m.has_uvs;
+    add_part<T, Q>(r, ev.transform, m, file, cpp, warnings);
     r.groups = std::move(m.groups);
     return r;
 }
@@ -537,7 +599,7 @@ std::string render_c(const options& opt, std::string_view expression, const resu
     c_indices(o, r.indices);
     o += "};\n";
     if (!r.groups.empty()) {
-        o += "\n/* Groups (OBJ g / o): a name and a range of the index buffer (first index, index count). */\n";
+        o += "\n/* Groups (OBJ g / o; glTF: one per node primitive): a name and a range of the index buffer (first index, index count). */\n";
         o += "#define " + n.upper_name + "_GROUP_COUNT " + std::to_string(r.groups.size()) + "\n";
         o += "static const char *const " + opt.name + "_group_names[" + std::to_string(r.groups.size()) + "] = {\n";
         for (std::size_t g = 0; g < r.groups.size(); ++g)
@@ -695,7 +757,7 @@ std::string render_cpp(const options& opt, std::string_view expression, const re
         c_indices(o, r.indices);
         o += "}};\n";
         if (!r.groups.empty()) {
-            o += "\n// Groups (OBJ g / o): a name and a range of the index buffer.\nstruct " + opt.name +
+            o += "\n// Groups (OBJ g / o; glTF: one per node primitive): a name and a range of the index buffer.\nstruct " + opt.name +
                  "_group {\n    const char* name;\n    std::uint32_t first_index, index_count;\n};\n";
             o += "inline constexpr std::array<" + opt.name + "_group, " + std::to_string(r.groups.size()) + "> " +
                  opt.name + "_groups{{\n";
@@ -709,6 +771,7 @@ std::string render_cpp(const options& opt, std::string_view expression, const re
     o += "#include <bit>\n#include <cxform/angle.hpp>\n#include <cxform/cast.hpp>\n#include <cxform/geometry.hpp>\n"
          "#include <cxform/projection.hpp>\n#include <cxform/reflection.hpp>\n#include <cxform/rotation.hpp>\n"
          "#include <cxform/scale.hpp>\n#include <cxform/shear.hpp>\n";
+    if (!r.part_transforms.empty()) o += "#include <cxform/quat.hpp>\n";
     const std::string ns = "cxform_bake_verify_" + opt.name;
     // The baked symbols are named with `::`: the namespace's own `transform` / `normal_matrix` /
     // `same_bits` would otherwise hide a symbol of the same name (-n transform) and the check
@@ -739,15 +802,28 @@ std::string render_cpp(const options& opt, std::string_view expression, const re
     auto cast = [&](const std::string& img, const char* coords) {
         return n.fixed ? "cxform::cast<" + elem + ">(" + img + coords + ")" : img;
     };
+    // A glTF scene: each part's transform (its node's, composed in C++ from the node's TRS or
+    // matrix and its parents', times the expression).
+    const bool parts = !r.part_transforms.empty();
+    for (std::size_t k = 0; k < r.part_transforms.size(); ++k) {
+        o += "inline constexpr auto transform_" + std::to_string(k) + " = " + r.part_transforms[k] + ";\n";
+        if (!r.in_normals.empty())
+            o += "inline constexpr auto normal_matrix_" + std::to_string(k) + " = cxform::normal_matrix(transform_" +
+                 std::to_string(k) + ");\n";
+    }
+    auto transform_of = [&](const char* what, std::size_t k) {
+        return parts ? std::string(what) + "_" + std::to_string(r.vertex_part[k]) : std::string(what);
+    };
     for (std::size_t k = 0; k < r.in_positions.size() / 3; ++k) {
-        const std::string img = "cxform::transform_point(" + input("cxform::point", r.in_positions, k, 3) + ", transform)";
+        const std::string img = "cxform::transform_point(" + input("cxform::point", r.in_positions, k, 3) + ", " +
+                                transform_of("transform", k) + ")";
         o += "static_assert(same_bits(" + baked_at("positions", "position", k) + ", " + cast(img, ".coords") + "));\n";
     }
     if (!r.in_normals.empty()) {
-        o += "inline constexpr auto normal_matrix = cxform::normal_matrix(transform);\n";
+        if (!parts) o += "inline constexpr auto normal_matrix = cxform::normal_matrix(transform);\n";
         for (std::size_t k = 0; k < r.in_normals.size() / 3; ++k) {
-            const std::string img =
-                "cxform::apply_normal_matrix(" + input("cxform::normal", r.in_normals, k, 3) + ", normal_matrix)";
+            const std::string img = "cxform::apply_normal_matrix(" + input("cxform::normal", r.in_normals, k, 3) + ", " +
+                                    transform_of("normal_matrix", k) + ")";
             o += "static_assert(same_bits(" + baked_at("normals", "normal", k) + ", " + cast(img, ".coords") + "));\n";
         }
     }
@@ -864,7 +940,7 @@ void render_bin(const options& opt, std::string_view expression, const result<T,
     for (const auto& sym : syms) h += sym.decl + "\n";
     h += "#ifdef __cplusplus\n}\n#endif\n";
     if (r.mesh && !r.points && !r.groups.empty()) {
-        h += "\n/* Groups (OBJ g / o): a name and a range of the index buffer (first index, index count). */\n";
+        h += "\n/* Groups (OBJ g / o; glTF: one per node primitive): a name and a range of the index buffer (first index, index count). */\n";
         h += "#define " + n.upper_name + "_GROUP_COUNT " + std::to_string(r.groups.size()) + "\n";
         h += "static const char *const " + opt.name + "_group_names[" + std::to_string(r.groups.size()) + "] = {\n";
         for (std::size_t g = 0; g < r.groups.size(); ++g)

@@ -58,7 +58,11 @@ std::string hex_literal(T x) {
 template <class T>
 std::string short_decimal(T x) {
     char buf[64];
-    for (int p = 1; p <= (std::is_same_v<T, float> ? 9 : 17); ++p) {
+    // At least the integer digits, so 10 reads "10", not "1e+01".
+    const int max_p = std::is_same_v<T, float> ? 9 : 17;
+    int start = 1;
+    for (double a = std::fabs(static_cast<double>(x)); a >= 10 && start < max_p; a /= 10) ++start;
+    for (int p = start; p <= max_p; ++p) {
         std::snprintf(buf, sizeof buf, "%.*g", p, static_cast<double>(x));
         const T back = std::is_same_v<T, float> ? static_cast<T>(std::strtof(buf, nullptr))
                                                 : static_cast<T>(std::strtod(buf, nullptr));

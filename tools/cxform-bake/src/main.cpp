@@ -261,6 +261,9 @@ static int run_cli(int argc, char** argv) {
     if (opt.format == output_format::bin && output_file.empty())
         return usage_error("--format bin writes three files: give the header's path with -o NAME.h");
     if (opt.points && mesh_file.empty()) return usage_error("--points needs a --mesh");
+    const bool gltf = ends_with(mesh_file, ".gltf") || ends_with(mesh_file, ".glb");
+    if (opt.points && gltf) return usage_error("--points applies to OBJ meshes (a glTF scene is always indexed)");
+    if (opt.per_node && !gltf) return usage_error("--per-node applies to glTF meshes (.gltf, .glb)");
 
     std::string expression = have_expression ? positional[0] : std::string();
     std::string expr_source = "expression";
@@ -276,7 +279,7 @@ static int run_cli(int argc, char** argv) {
     mesh_input mesh;
     if (!mesh_file.empty()) {
         mesh.file = mesh_file == "-" ? "<stdin>" : mesh_file;
-        mesh.kind = ends_with(mesh_file, ".gltf") || ends_with(mesh_file, ".glb") ? mesh_kind::gltf : mesh_kind::obj;
+        mesh.kind = gltf ? mesh_kind::gltf : mesh_kind::obj;
         std::FILE* f = stdin;
         if (mesh_file != "-") {
             f = std::fopen(mesh_file.c_str(), "rb");

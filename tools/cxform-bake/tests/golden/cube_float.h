@@ -55,7 +55,7 @@ static const uint32_t cube_indices[12] = {
     0, 1, 3, 1, 2, 3, 4, 5, 7, 5, 6, 7
 };
 
-/* Groups (OBJ g / o): a name and a range of the index buffer (first index, index count). */
+/* Groups (OBJ g / o; glTF: one per node primitive): a name and a range of the index buffer (first index, index count). */
 #define CUBE_GROUP_COUNT 1
 static const char *const cube_group_names[1] = {
     "cube"

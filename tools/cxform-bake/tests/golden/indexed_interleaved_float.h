@@ -45,7 +45,7 @@ static const uint32_t indexed_indices[18] = {
     7, 9, 10, 7, 10, 11
 };
 
-/* Groups (OBJ g / o): a name and a range of the index buffer (first index, index count). */
+/* Groups (OBJ g / o; glTF: one per node primitive): a name and a range of the index buffer (first index, index count). */
 #define INDEXED_GROUP_COUNT 3
 static const char *const indexed_group_names[3] = {
     "quad",
