@@ -1,7 +1,9 @@
 // Compile-cost proof: 4096 quaternion → matrix conversions, and separately 4096 slerps, each in
 // ONE constant expression within Clang's default limit of 1,048,576 constexpr steps (256 steps
-// per entry, loop and input generation included). The measured steps per call are in
-// docs/orientation.md (bench/orientation/compile_cost.sh bisects -fconstexpr-steps on this file).
+// per entry, loop and input generation included). Measured (docs/orientation.md): 106,560 steps
+// for the conversions, 993,408 for the slerps, by bisecting -fconstexpr-steps on this file with
+// -DCXFORM_QUAT_TABLE_ONLY_MATRIX / -DCXFORM_QUAT_TABLE_ONLY_SLERP; steps per call of each
+// function: bench/orientation/compile_cost.sh.
 #include <array>
 #include <cstddef>
 
