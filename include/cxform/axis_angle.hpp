@@ -48,9 +48,6 @@ template <square_matrix_like M>
 /// within ~4 ε / sin(θ/2) (it is ill-conditioned as θ → 0). For a non-rotation, meaningless.
 template <square_matrix_like M>
     requires(M::row_count == 3 && std::floating_point<typename M::value_type>)
-#if defined(__GNUC__) && !defined(__clang__)
-[[gnu::optimize("fp-contract=off")]]  // see rotation.hpp: GCC's SLP vectorizer vs the barrier
-#endif
 [[nodiscard]] constexpr axis_angle<typename M::value_type> to_axis_angle(const M& m) noexcept {
     using T = typename M::value_type;
     const auto d = dense(m);
@@ -96,7 +93,7 @@ template <square_matrix_like M>
         qy = -qy;
         qz = -qz;
     }
-    const T v2 = detail::mul(qx, qx) + detail::mul(qy, qy) + detail::mul(qz, qz);
+    const T v2 = CXFORM_MUL(qx, qx) + CXFORM_MUL(qy, qy) + CXFORM_MUL(qz, qz);
     if (detail::exactly_equal(v2, T(0))) return {{T(0), T(0), T(1)}, radians(T(0))};  // NaN falls through: NaN out
     const T v = cxform::sqrt(v2);
     // θ/2 = atan2(|q_v|, q_w) ∈ [0, π/2]: no cancellation anywhere in [0, π], and doubling is exact.

@@ -78,36 +78,5 @@ namespace cxform::detail {
     inline void name() noexcept {}                                                             \
     }
 
-// Floating-point semantics the same-bits guarantee needs (docs/determinism.md). A flag set that
-// lets the compiler change results at run time but not in constant evaluation stops the build
-// here, naming the flag and the way out; define CXFORM_ACCEPT_FP_DIFFERENCES to build anyway and
-// accept run-time bits that differ from the compile-time ones (special values still never crash).
-#if !defined(CXFORM_ACCEPT_FP_DIFFERENCES)
-#  if defined(__FAST_MATH__)
-#    error "cxform: -ffast-math / -Ofast let the compiler re-associate and drop special values, so run-time results would differ from compile-time ones. Build cxform's translation units without it (-O3 is fine), or define CXFORM_ACCEPT_FP_DIFFERENCES to accept different run-time bits (docs/determinism.md)."
-#  elif defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
-#    error "cxform: -ffinite-math-only lets the compiler assume no NaN or infinity, so cxform's special-value handling would be compiled away. Build without it, or define CXFORM_ACCEPT_FP_DIFFERENCES (docs/determinism.md)."
-#  elif defined(__ASSOCIATIVE_MATH__) || defined(__RECIPROCAL_MATH__)
-#    error "cxform: -funsafe-math-optimizations / -fassociative-math / -freciprocal-math change floating-point results at run time only. Build without them, or define CXFORM_ACCEPT_FP_DIFFERENCES (docs/determinism.md)."
-#  elif defined(__ROUNDING_MATH__)
-#    error "cxform: -frounding-math makes inexact constant evaluation ill-formed on GCC and run-time results depend on the rounding mode; cxform assumes round-to-nearest. Build without it, or define CXFORM_ACCEPT_FP_DIFFERENCES (docs/determinism.md)."
-#  elif (defined(__FLT_EVAL_METHOD__) && __FLT_EVAL_METHOD__ != 0 && __FLT_EVAL_METHOD__ != -1) || \
-       (defined(__i386__) && !defined(__SSE2_MATH__))
-#    error "cxform: x87 excess precision (32-bit x86 with -mfpmath=387, FLT_EVAL_METHOD == 2) rounds float and double twice at run time. Build with -msse2 -mfpmath=sse, or define CXFORM_ACCEPT_FP_DIFFERENCES (docs/determinism.md)."
-#  endif
-#endif
-
-// Floating-point contraction guard. A compiler that fuses a * b + c into one FMA at run time
-// (GCC by default on FMA targets, Clang within an expression) would give other bits than the
-// constant evaluator, which never fuses. cxform keeps both worlds identical: every header that
-// does arithmetic is wrapped in CXFORM_FP_BEGIN / CXFORM_FP_END (Clang: contraction off for the
-// region, which survives inlining into user code) and routes products that feed a sum through
-// detail::mul (GCC: __builtin_assoc_barrier, and an empty asm at run time that keeps the SLP
-// vectorizer from packing and fusing products). No compiler flag needed (docs/determinism.md).
-#if defined(__clang__)
-#  define CXFORM_FP_BEGIN _Pragma("float_control(precise, on, push)") _Pragma("clang fp contract(off)")
-#  define CXFORM_FP_END _Pragma("float_control(pop)")
-#else
-#  define CXFORM_FP_BEGIN
-#  define CXFORM_FP_END
-#endif
+// The floating-point semantics of every kernel: one mechanism, one header.
+#include "detail/fp_semantics.hpp"

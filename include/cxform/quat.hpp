@@ -347,14 +347,6 @@ template <std::floating_point T>
     return {m.w / len, m.x / len, m.y / len, m.z / len};
 }
 
-// GCC 12's SLP vectorizer fuses packed products into FMAs despite __builtin_assoc_barrier (see
-// rotation.hpp): the conversion kernels are compiled with contraction off on GCC, so they give
-// the constant evaluator's bits at run time under any -ffp-contract.
-#if defined(__GNUC__) && !defined(__clang__)
-#  define CXFORM_DETAIL_NO_CONTRACT [[gnu::optimize("fp-contract=off")]]
-#else
-#  define CXFORM_DETAIL_NO_CONTRACT
-#endif
 
 namespace detail {
 // is_rotation(d) with the default tolerance, as a few long expressions (the loops of
@@ -377,7 +369,7 @@ constexpr bool is_rotation3(const mat<T, 3, 3>& d) noexcept {
 // equal magnitude — the rounded quarter turns [√½, √½ x̂] and the like — give exact 0 and ±1:
 // 2(w z)/n = 2a/2a and 1 − 2z²/n = 1 − 1. For |q| = 1 exactly it is the book's formula.
 template <std::floating_point T>
-CXFORM_DETAIL_NO_CONTRACT constexpr mat<T, 3, 3> quat_to_matrix(const T w, const T x, const T y,
+constexpr mat<T, 3, 3> quat_to_matrix(const T w, const T x, const T y,
                                                                 const T z) noexcept {
     const T ww = CXFORM_MUL(w, w), xx = CXFORM_MUL(x, x), yy = CXFORM_MUL(y, y), zz = CXFORM_MUL(z, z),
             xy = CXFORM_MUL(x, y), xz = CXFORM_MUL(x, z), yz = CXFORM_MUL(y, z),
@@ -394,7 +386,7 @@ CXFORM_DETAIL_NO_CONTRACT constexpr mat<T, 3, 3> quat_to_matrix(const T w, const
 // argument rather than 1/(2r), so that for a rounded quarter turn the off components come out
 // bit-identical to the square-rooted one (r/4 · 2 = r/2). w ≥ 0 on return (canonical sign).
 template <std::floating_point T>
-CXFORM_DETAIL_NO_CONTRACT constexpr quat<T> matrix_to_quat(const mat<T, 3, 3>& d) noexcept {
+constexpr quat<T> matrix_to_quat(const mat<T, 3, 3>& d) noexcept {
     const T m00 = d.rows[0].elems[0], m01 = d.rows[0].elems[1], m02 = d.rows[0].elems[2];
     const T m10 = d.rows[1].elems[0], m11 = d.rows[1].elems[1], m12 = d.rows[1].elems[2];
     const T m20 = d.rows[2].elems[0], m21 = d.rows[2].elems[1], m22 = d.rows[2].elems[2];
@@ -532,6 +524,5 @@ template <std::floating_point T>
 
 }  // namespace cxform
 
-#undef CXFORM_DETAIL_NO_CONTRACT
 
 CXFORM_FP_END

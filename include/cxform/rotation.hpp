@@ -37,18 +37,6 @@ using rotation_y_mat = structured_mat<T, 3, 3, rotation_y_pattern>;
 template <std::floating_point T>
 using rotation_z_mat = structured_mat<T, 3, 3, rotation_z_pattern>;
 
-// GCC 12's SLP vectorizer can pack the products of these kernels into vector multiplies and
-// fuse them into FMAs despite __builtin_assoc_barrier (measured: -O2 -march=haswell, 203 of 256
-// rotations differed from their constant-evaluated bits). Contraction is therefore switched off
-// for the kernels themselves on GCC: they are not inlined into the caller (a call per matrix),
-// and give the constant evaluator's bits under any -ffp-contract. Clang needs nothing more than
-// the contract(off) region (its `-ffp-contract=fast` ignores pragmas and is not supported).
-#if defined(__GNUC__) && !defined(__clang__)
-#  define CXFORM_DETAIL_NO_CONTRACT [[gnu::optimize("fp-contract=off")]]
-#else
-#  define CXFORM_DETAIL_NO_CONTRACT
-#endif
-
 namespace detail {
 // Constant evaluation costs one Clang step per statement and about two per function call, so
 // the code below is a few long expressions with products spelled CXFORM_MUL (a macro, not a
@@ -74,7 +62,7 @@ namespace detail {
 // so that it is exactly 1 for n_i = ±1 and exactly cos θ for n_i = 0; with the off-diagonal
 // products vanishing when a component is 0, a cardinal axis gives R_x, R_y or R_z bit for bit.
 template <std::floating_point T>
-CXFORM_DETAIL_NO_CONTRACT constexpr mat<T, 3, 3> rotation_about(const T x, const T y, const T z, const T c,
+constexpr mat<T, 3, 3> rotation_about(const T x, const T y, const T z, const T c,
                                       const T s) noexcept {
     const T t = T(1) - c, xx = CXFORM_MUL(x, x), yy = CXFORM_MUL(y, y), zz = CXFORM_MUL(z, z),
             xyt = CXFORM_MUL(CXFORM_MUL(x, y), t), xzt = CXFORM_MUL(CXFORM_MUL(x, z), t),
@@ -86,9 +74,8 @@ CXFORM_DETAIL_NO_CONTRACT constexpr mat<T, 3, 3> rotation_about(const T x, const
 }
 // The vector form (§5.1.3), one expression per component.
 template <std::floating_point T>
-CXFORM_DETAIL_NO_CONTRACT constexpr vec<T, 3> rotate_about(const vec<T, 3>& v, const T x,
-                                                            const T y, const T z, const T c,
-                                                            const T s) noexcept {
+constexpr vec<T, 3> rotate_about(const vec<T, 3>& v, const T x, const T y, const T z, const T c,
+                                 const T s) noexcept {
     const T vx = v.elems[0], vy = v.elems[1], vz = v.elems[2],
             d = CXFORM_MUL(vx, x) + CXFORM_MUL(vy, y) + CXFORM_MUL(vz, z),  // v·n
             px = CXFORM_MUL(d, x), py = CXFORM_MUL(d, y), pz = CXFORM_MUL(d, z);  // (v·n) n
@@ -99,8 +86,7 @@ CXFORM_DETAIL_NO_CONTRACT constexpr vec<T, 3> rotate_about(const vec<T, 3>& v, c
 }
 // 2D rotation of a vector.
 template <std::floating_point T>
-CXFORM_DETAIL_NO_CONTRACT constexpr vec<T, 2> rotate2(const vec<T, 2>& v, const T c,
-                                                       const T s) noexcept {
+constexpr vec<T, 2> rotate2(const vec<T, 2>& v, const T c, const T s) noexcept {
     return {CXFORM_MUL(v.elems[0], c) + CXFORM_MUL(v.elems[1], -s),
             CXFORM_MUL(v.elems[0], s) + CXFORM_MUL(v.elems[1], c)};
 }
@@ -235,6 +221,5 @@ template <std::floating_point T>
 
 #undef CXFORM_DETAIL_CHECK_ANGLE
 #undef CXFORM_DETAIL_UNIT3
-#undef CXFORM_DETAIL_NO_CONTRACT
 
 CXFORM_FP_END

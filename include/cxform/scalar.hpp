@@ -73,41 +73,4 @@ template <scalar T>
     }
 }
 
-namespace detail {
-
-/// a * b, in a form no compiler may fuse with a following addition (see CXFORM_FP_BEGIN), so that
-/// sums of products give the same bits in constant evaluation and at run time.
-template <class T>
-[[nodiscard, gnu::always_inline]] constexpr T mul(const T& a, const T& b) noexcept {
-#if defined(__GNUC__) && !defined(__clang__)
-    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-        // GCC 12's SLP vectorizer packs scalar products into vector multiplies and fuses those
-        // into FMAs even through __builtin_assoc_barrier (measured: 1,822 of 8,448 dense
-        // products differed at -O3 -march=haswell). At run time the product therefore passes
-        // through an empty asm that holds it in a floating-point register: nothing can be packed
-        // or fused across it. (The constant evaluator never fuses.)
-        T p = a * b;
-        if (!std::is_constant_evaluated()) {
-#  if defined(__x86_64__) || (defined(__i386__) && defined(__SSE2_MATH__))
-            __asm__("" : "+x"(p));
-#  elif defined(__aarch64__)
-            __asm__("" : "+w"(p));
-#  elif defined(__riscv) && defined(__riscv_flen) && __riscv_flen >= 64
-            __asm__("" : "+f"(p));
-#  else
-            p = __builtin_assoc_barrier(p);
-#  endif
-        }
-        return p;
-    } else if constexpr (std::is_floating_point_v<T>) {
-        return __builtin_assoc_barrier(a * b);
-    } else {
-        return a * b;
-    }
-#else
-    return a * b;
-#endif
-}
-
-}  // namespace detail
 }  // namespace cxform

@@ -54,20 +54,6 @@ template <std::size_t N, scalar T>
     }
 }
 
-// A product no compiler may fuse into an FMA, spelled so that Clang's constant evaluator sees no
-// function call (one costs ~2 of its steps; GCC counts operations, not calls): plain `*` inside
-// the contraction-off region on Clang, detail::mul (__builtin_assoc_barrier) on GCC. Works for
-// every scalar, fixed-point included.
-// On GCC the kernels are also compiled with contraction off (not inlined: one call per matrix),
-// because GCC 12's SLP vectorizer can fuse packed products into FMAs despite the barrier (seen
-// on rotation.hpp's kernel at -O2 -march=haswell).
-#if defined(__clang__)
-#  define CXFORM_DETAIL_SMUL(a, b) ((a) * (b))
-#  define CXFORM_DETAIL_NO_CONTRACT
-#else
-#  define CXFORM_DETAIL_SMUL(a, b) ::cxform::detail::mul(a, b)
-#  define CXFORM_DETAIL_NO_CONTRACT [[gnu::optimize("fp-contract=off")]]
-#endif
 
 namespace detail {
 // S(n, k) = I + (k − 1) n nᵀ (book §5.2.2), without the unit-length check, as one expression per
@@ -75,27 +61,25 @@ namespace detail {
 // exactly k for n_i = ±1 (1 + (k − 1) n_i² is not: 1 + (k − 1) rounds), so the cardinal axes
 // give the cardinal scales bit for bit; the off-diagonal (k − 1) n_i n_j is 0 when n_i or n_j is.
 template <scalar T>
-CXFORM_DETAIL_NO_CONTRACT constexpr mat<T, 2, 2> scale_along(const vec<T, 2>& n, const T& k) noexcept {
-    const T x = n.elems[0], y = n.elems[1], a = k - T(1), xx = CXFORM_DETAIL_SMUL(x, x),
-            yy = CXFORM_DETAIL_SMUL(y, y), axy = CXFORM_DETAIL_SMUL(CXFORM_DETAIL_SMUL(a, x), y);
-    return {{{CXFORM_DETAIL_SMUL(k, xx) + (T(1) - xx), axy},
-             {axy, CXFORM_DETAIL_SMUL(k, yy) + (T(1) - yy)}}};
+constexpr mat<T, 2, 2> scale_along(const vec<T, 2>& n, const T& k) noexcept {
+    const T x = n.elems[0], y = n.elems[1], a = k - T(1), xx = CXFORM_MUL(x, x),
+            yy = CXFORM_MUL(y, y), axy = CXFORM_MUL(CXFORM_MUL(a, x), y);
+    return {{{CXFORM_MUL(k, xx) + (T(1) - xx), axy},
+             {axy, CXFORM_MUL(k, yy) + (T(1) - yy)}}};
 }
 template <scalar T>
-CXFORM_DETAIL_NO_CONTRACT constexpr mat<T, 3, 3> scale_along(const vec<T, 3>& n, const T& k) noexcept {
+constexpr mat<T, 3, 3> scale_along(const vec<T, 3>& n, const T& k) noexcept {
     const T x = n.elems[0], y = n.elems[1], z = n.elems[2], a = k - T(1),
-            xx = CXFORM_DETAIL_SMUL(x, x), yy = CXFORM_DETAIL_SMUL(y, y),
-            zz = CXFORM_DETAIL_SMUL(z, z), ax = CXFORM_DETAIL_SMUL(a, x),
-            axy = CXFORM_DETAIL_SMUL(ax, y), axz = CXFORM_DETAIL_SMUL(ax, z),
-            ayz = CXFORM_DETAIL_SMUL(CXFORM_DETAIL_SMUL(a, y), z);
-    return {{{CXFORM_DETAIL_SMUL(k, xx) + (T(1) - xx), axy, axz},
-             {axy, CXFORM_DETAIL_SMUL(k, yy) + (T(1) - yy), ayz},
-             {axz, ayz, CXFORM_DETAIL_SMUL(k, zz) + (T(1) - zz)}}};
+            xx = CXFORM_MUL(x, x), yy = CXFORM_MUL(y, y),
+            zz = CXFORM_MUL(z, z), ax = CXFORM_MUL(a, x),
+            axy = CXFORM_MUL(ax, y), axz = CXFORM_MUL(ax, z),
+            ayz = CXFORM_MUL(CXFORM_MUL(a, y), z);
+    return {{{CXFORM_MUL(k, xx) + (T(1) - xx), axy, axz},
+             {axy, CXFORM_MUL(k, yy) + (T(1) - yy), ayz},
+             {axz, ayz, CXFORM_MUL(k, zz) + (T(1) - zz)}}};
 }
 }  // namespace detail
 
-#undef CXFORM_DETAIL_SMUL
-#undef CXFORM_DETAIL_NO_CONTRACT
 
 /// Scale by k along the unit axis n (book §5.2.2, 2D and 3D):
 /// S(n, k) = I + (k − 1) n nᵀ, so n ↦ k n and vectors perpendicular to n are unchanged; det = k.

@@ -139,23 +139,23 @@ template <field_scalar T, std::size_t N>
 /// bits are the same in constant evaluation and at run time.
 template <scalar T, std::size_t N>
 [[nodiscard]] constexpr T dot(const vec<T, N>& a, const vec<T, N>& b) noexcept {
-    T s = detail::mul(a.elems[0], b.elems[0]);
-    for (std::size_t i = 1; i < N; ++i) s = s + detail::mul(a.elems[i], b.elems[i]);
+    T s = CXFORM_MUL(a.elems[0], b.elems[0]);
+    for (std::size_t i = 1; i < N; ++i) s = s + CXFORM_MUL(a.elems[i], b.elems[i]);
     return s;
 }
 
 /// Cross product a × b (right-handed formula; the book's eq. for 3D vectors).
 template <scalar T>
 [[nodiscard]] constexpr vec<T, 3> cross(const vec<T, 3>& a, const vec<T, 3>& b) noexcept {
-    return {detail::mul(a[1], b[2]) - detail::mul(a[2], b[1]),
-            detail::mul(a[2], b[0]) - detail::mul(a[0], b[2]),
-            detail::mul(a[0], b[1]) - detail::mul(a[1], b[0])};
+    return {CXFORM_MUL(a[1], b[2]) - CXFORM_MUL(a[2], b[1]),
+            CXFORM_MUL(a[2], b[0]) - CXFORM_MUL(a[0], b[2]),
+            CXFORM_MUL(a[0], b[1]) - CXFORM_MUL(a[1], b[0])};
 }
 
 /// 2D cross product (perp-dot): a.x b.y − a.y b.x, the z of the 3D cross of (a, 0) and (b, 0).
 template <scalar T>
 [[nodiscard]] constexpr T cross(const vec<T, 2>& a, const vec<T, 2>& b) noexcept {
-    return detail::mul(a[0], b[1]) - detail::mul(a[1], b[0]);
+    return CXFORM_MUL(a[0], b[1]) - CXFORM_MUL(a[1], b[0]);
 }
 
 /// |v|², exact to the rounding of dot.

@@ -12,15 +12,7 @@
 #include "../../config.hpp"
 #include "../../scalar.hpp"
 
-// A product that no compiler may fuse with the addition it feeds. The kernels are long single
-// expressions (few Clang constexpr steps), so this is a macro, not a call: GCC's
-// __builtin_assoc_barrier blocks the contraction (-ffp-contract=fast included); Clang obeys the
-// `fp contract(off)` region opened by CXFORM_FP_BEGIN in every math header.
-#if defined(__GNUC__) && !defined(__clang__)
-#  define CXFORM_MUL(a, b) __builtin_assoc_barrier((a) * (b))
-#else
-#  define CXFORM_MUL(a, b) ((a) * (b))
-#endif
+// Products that feed a sum are written CXFORM_MUL(a, b) (detail/fp_semantics.hpp).
 
 CXFORM_FP_BEGIN
 

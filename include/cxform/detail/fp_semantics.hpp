@@ -1,0 +1,84 @@
+// cxform — the floating-point semantics of every kernel, in one place: the flag sets that cannot
+// keep compile-time and run-time bits equal (a named #error), the IEEE region every computing
+// header is wrapped in, and the one contraction-proof product. docs/determinism.md explains it.
+// Distributed under the Boost Software License, Version 1.0.
+#pragma once
+
+#include <type_traits>
+
+// --- flag sets that cannot keep the bits -----------------------------------------------------
+// A flag set that lets the compiler change results at run time but not in constant evaluation
+// stops the build here, naming the flag and the way out. Define CXFORM_ACCEPT_FP_DIFFERENCES to
+// build anyway and accept run-time bits that differ from the compile-time ones.
+#if !defined(CXFORM_ACCEPT_FP_DIFFERENCES)
+#  if defined(__FAST_MATH__)
+#    error "cxform: -ffast-math / -Ofast let the compiler re-associate and drop special values, so run-time results would differ from compile-time ones. Build cxform's translation units without it (-O3 is fine), or define CXFORM_ACCEPT_FP_DIFFERENCES to accept different run-time bits (docs/determinism.md)."
+#  elif defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
+#    error "cxform: -ffinite-math-only lets the compiler assume no NaN or infinity, so cxform's special-value handling would be compiled away. Build without it, or define CXFORM_ACCEPT_FP_DIFFERENCES (docs/determinism.md)."
+#  elif defined(__ASSOCIATIVE_MATH__) || defined(__RECIPROCAL_MATH__)
+#    error "cxform: -funsafe-math-optimizations / -fassociative-math / -freciprocal-math change floating-point results at run time only. Build without them, or define CXFORM_ACCEPT_FP_DIFFERENCES (docs/determinism.md)."
+#  elif defined(__ROUNDING_MATH__)
+#    error "cxform: -frounding-math makes inexact constant evaluation ill-formed on GCC and run-time results depend on the rounding mode; cxform assumes round-to-nearest. Build without it, or define CXFORM_ACCEPT_FP_DIFFERENCES (docs/determinism.md)."
+#  elif (defined(__FLT_EVAL_METHOD__) && __FLT_EVAL_METHOD__ != 0 && __FLT_EVAL_METHOD__ != -1) || \
+       (defined(__i386__) && !defined(__SSE2_MATH__))
+#    error "cxform: x87 excess precision (32-bit x86 with -mfpmath=387, FLT_EVAL_METHOD == 2) rounds float and double twice at run time. Build with -msse2 -mfpmath=sse, or define CXFORM_ACCEPT_FP_DIFFERENCES (docs/determinism.md)."
+#  endif
+#endif
+
+// --- the IEEE region ---------------------------------------------------------------------------
+// Every header that computes is wrapped in CXFORM_FP_BEGIN / CXFORM_FP_END. Clang: precise
+// semantics (no re-association, reciprocal or approximate math) and contraction off for cxform's
+// own expressions, whatever the user's flags; the region survives inlining into user code. (Plain
+// -ffp-contract=fast disregards pragmas by design: not supported on Clang.) GCC has no such
+// region that does not also stop inlining; there CXFORM_MUL does the work.
+#if defined(__clang__)
+#  define CXFORM_FP_BEGIN _Pragma("float_control(precise, on, push)") _Pragma("clang fp contract(off)")
+#  define CXFORM_FP_END _Pragma("float_control(pop)")
+#else
+#  define CXFORM_FP_BEGIN
+#  define CXFORM_FP_END
+#endif
+
+namespace cxform::detail {
+
+/// a * b, never fused with the addition it feeds, so sums of products give the constant
+/// evaluator's bits at run time (it never fuses). Any scalar type; for float and double on GCC
+/// the product passes __builtin_assoc_barrier and, at run time, an empty asm that pins it to a
+/// floating-point register: GCC 12's SLP vectorizer packs products into vector multiplies and
+/// fuses those into FMAs even through the barrier (measured: 1,822 of 8,448 core values
+/// differed at -O3 -march=haswell), and nothing can be packed or fused across the asm.
+template <class T>
+[[nodiscard, gnu::always_inline]] constexpr T mul(const T& a, const T& b) noexcept {
+#if defined(__GNUC__) && !defined(__clang__)
+    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+        T p = __builtin_assoc_barrier(a * b);
+        if (!std::is_constant_evaluated()) {
+#  if defined(__x86_64__) || (defined(__i386__) && defined(__SSE2_MATH__))
+            __asm__("" : "+x"(p));
+#  elif defined(__aarch64__)
+            __asm__("" : "+w"(p));
+#  elif defined(__riscv) && defined(__riscv_flen) && __riscv_flen >= 64
+            __asm__("" : "+f"(p));
+#  endif
+        }
+        return p;
+    } else if constexpr (std::is_floating_point_v<T>) {
+        return __builtin_assoc_barrier(a * b);
+    } else {
+        return a * b;
+    }
+#else
+    return a * b;
+#endif
+}
+
+}  // namespace cxform::detail
+
+/// The contraction-proof product every kernel writes for a product that feeds a sum. On Clang
+/// it is a plain `*` (the IEEE region forbids the fusion, and a constant evaluator step is saved
+/// per product: kernels stay long single expressions); elsewhere detail::mul.
+#if defined(__clang__)
+#  define CXFORM_MUL(a, b) ((a) * (b))
+#else
+#  define CXFORM_MUL(a, b) ::cxform::detail::mul(a, b)
+#endif
