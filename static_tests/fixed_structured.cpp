@@ -1,6 +1,6 @@
-// Static tests for fixed-point products with structured matrices (fixed.hpp's overloads for
-// structure.hpp's structured_mat) and with apply<H>(v) (apply.hpp): bit-for-bit the dense
-// fixed-point product, in every form.
+// Static tests for fixed-point products with structured matrices (structure.hpp's products, whose
+// fixed-point branch uses fixed.hpp's wide accumulator) and with apply<H>(v) (apply.hpp):
+// bit-for-bit the dense fixed-point product, in every form.
 #include <cxform/apply.hpp>
 #include <cxform/fixed.hpp>
 #include <cxform/structure.hpp>

@@ -74,7 +74,8 @@ concept matrix_holder = requires {
 /// costs nothing, a one entry an add, and only the other entries a multiply (by the constant).
 /// Works on every C++20 compiler: `struct rz30 { static constexpr auto value = ...; };
 /// apply<rz30>(v)`. Values: those of v * H::value (same bits except the sign of a zero result,
-/// as for the structured products of structure.hpp).
+/// as for the structured products of structure.hpp; fixed point: bit for bit, one wide
+/// accumulator per element).
 template <class H, scalar T, std::size_t R>
     requires detail::matrix_holder<H> &&
              (std::remove_cvref_t<decltype(H::value)>::row_count == R) &&

@@ -1,5 +1,8 @@
 // cxform — fixed<Int, FracBits>: a saturating binary fixed-point scalar (Q15, Q31, Q16.16) with
-// CMSIS-DSP's rounding, and its wide-accumulator dot and matrix-vector products.
+// CMSIS-DSP's rounding, and its wide-accumulator dot and dense matrix-vector products. The
+// structured products and apply<H>(v) of fixed values live with their generic forms in
+// structure.hpp and apply.hpp (which include this header): a scalar type sits below the matrix
+// machinery, never above it.
 // Distributed under the Boost Software License, Version 1.0.
 #pragma once
 
@@ -11,12 +14,10 @@
 #include <type_traits>
 #include <utility>
 
-#include "apply.hpp"
 #include "config.hpp"
 #include "detail/preconditions.hpp"
 #include "mat.hpp"
 #include "scalar.hpp"
-#include "structure.hpp"
 #include "vec.hpp"
 
 CXFORM_FP_BEGIN
@@ -300,149 +301,6 @@ template <class Int, int F>
         }
     };
     return {diff(1, 2), diff(2, 0), diff(0, 1)};
-}
-
-// --- structured matrices of fixed (structure.hpp) ------------------------------------------
-// The same wide-accumulator arithmetic as the dense products above, skipping the structural
-// zeros at compile time (a zero term adds exactly 0 to an exact sum), so a structured product of
-// fixed values equals the dense one bit for bit and costs only the non-zero entries. These
-// overloads are more specialised than both structure.hpp's generic structured products and the
-// fixed dense products above (which would otherwise be ambiguous for vec<q15> * structured).
-
-/// A structural one is exact for a fixed type that can represent 1 (q16_16: T(1) * x == x);
-/// not for q15/q31, whose T(1) saturates to 1 − 2^-FracBits.
-template <class Int, int F>
-struct one_is_exact<fixed<Int, F>> : std::bool_constant<(F < std::numeric_limits<Int>::digits)> {};
-
-namespace detail {
-template <std::size_t N, class G>
-[[gnu::always_inline]] constexpr void fixed_static_for(G&& g) noexcept {
-    [&]<std::size_t... I>(std::index_sequence<I...>) {
-        (g(std::integral_constant<std::size_t, I>{}), ...);
-    }(std::make_index_sequence<N>{});
-}
-// The raw value of entry (I, J) of a structured matrix whose kind there is not zero.
-template <std::size_t I, std::size_t J, class Int, int F, std::size_t R, std::size_t C,
-          pattern<R, C> P>
-[[nodiscard, gnu::always_inline]] constexpr Int structured_raw(
-    const structured_mat<fixed<Int, F>, R, C, P>& s) noexcept {
-    if constexpr (P.e[I][J] == entry::one) {
-        return fixed<Int, F>(1).raw();
-    } else {
-        return s.stored[P.storage_index(I, J)].raw();
-    }
-}
-}  // namespace detail
-
-/// v * S for fixed: as v * dense(S) (wide accumulator, one truncation, one saturation), bit for
-/// bit, multiplying only by the entries of S that are not structurally zero.
-template <class Int, int F, std::size_t R, std::size_t C, pattern<R, C> P>
-[[nodiscard]] constexpr vec<fixed<Int, F>, C> operator*(
-    const vec<fixed<Int, F>, R>& v, const structured_mat<fixed<Int, F>, R, C, P>& s) noexcept {
-    vec<fixed<Int, F>, C> r{};
-    detail::fixed_static_for<C>([&](auto j) {
-        constexpr std::size_t J = decltype(j)::value;
-        detail::fixed_accumulator<Int, F> acc;
-        detail::fixed_static_for<R>([&](auto i) {
-            constexpr std::size_t I = decltype(i)::value;
-            if constexpr (P.e[I][J] != entry::zero)
-                acc.add(v.elems[I].raw(), detail::structured_raw<I, J>(s));
-        });
-        r.elems[J] = acc.result();
-    });
-    return r;
-}
-
-/// S * v for fixed: as dense(S) * v, bit for bit, skipping the structural zeros.
-template <class Int, int F, std::size_t R, std::size_t C, pattern<R, C> P>
-[[nodiscard]] constexpr vec<fixed<Int, F>, R> operator*(
-    const structured_mat<fixed<Int, F>, R, C, P>& s, const vec<fixed<Int, F>, C>& v) noexcept {
-    vec<fixed<Int, F>, R> r{};
-    detail::fixed_static_for<R>([&](auto i) {
-        constexpr std::size_t I = decltype(i)::value;
-        detail::fixed_accumulator<Int, F> acc;
-        detail::fixed_static_for<C>([&](auto k) {
-            constexpr std::size_t K = decltype(k)::value;
-            if constexpr (P.e[I][K] != entry::zero)
-                acc.add(detail::structured_raw<I, K>(s), v.elems[K].raw());
-        });
-        r.elems[I] = acc.result();
-    });
-    return r;
-}
-
-/// S * M (M dense) for fixed: as dense(S) * M, bit for bit, skipping S's structural zeros.
-template <class Int, int F, std::size_t R, std::size_t K, std::size_t C, pattern<R, K> PA>
-[[nodiscard]] constexpr mat<fixed<Int, F>, R, C> operator*(
-    const structured_mat<fixed<Int, F>, R, K, PA>& a, const mat<fixed<Int, F>, K, C>& b) noexcept {
-    mat<fixed<Int, F>, R, C> r{};
-    detail::fixed_static_for<R>([&](auto i) {
-        constexpr std::size_t I = decltype(i)::value;
-        for (std::size_t j = 0; j < C; ++j) {
-            detail::fixed_accumulator<Int, F> acc;
-            detail::fixed_static_for<K>([&](auto k) {
-                constexpr std::size_t KK = decltype(k)::value;
-                if constexpr (PA.e[I][KK] != entry::zero)
-                    acc.add(detail::structured_raw<I, KK>(a), b.rows[KK].elems[j].raw());
-            });
-            r.rows[I].elems[j] = acc.result();
-        }
-    });
-    return r;
-}
-
-/// S1 * S2 for fixed: structured with structure.hpp's product_pattern, each general entry as in
-/// dense(S1) * dense(S2), bit for bit, from the terms that are not structurally zero.
-template <class Int, int F, std::size_t R, std::size_t K, std::size_t C, pattern<R, K> PA,
-          pattern<K, C> PB>
-[[nodiscard]] constexpr structured_mat<fixed<Int, F>, R, C,
-                                       product_pattern(PA, PB, one_is_exact_v<fixed<Int, F>>)>
-operator*(const structured_mat<fixed<Int, F>, R, K, PA>& a,
-          const structured_mat<fixed<Int, F>, K, C, PB>& b) noexcept {
-    constexpr pattern<R, C> P = product_pattern(PA, PB, one_is_exact_v<fixed<Int, F>>);
-    structured_mat<fixed<Int, F>, R, C, P> r{};
-    detail::fixed_static_for<R>([&](auto i) {
-        constexpr std::size_t I = decltype(i)::value;
-        detail::fixed_static_for<C>([&](auto j) {
-            constexpr std::size_t J = decltype(j)::value;
-            if constexpr (P.e[I][J] == entry::general) {
-                detail::fixed_accumulator<Int, F> acc;
-                detail::fixed_static_for<K>([&](auto k) {
-                    constexpr std::size_t KK = decltype(k)::value;
-                    if constexpr (PA.e[I][KK] != entry::zero && PB.e[KK][J] != entry::zero)
-                        acc.add(detail::structured_raw<I, KK>(a), detail::structured_raw<KK, J>(b));
-                });
-                r.stored[P.storage_index(I, J)] = acc.result();
-            }
-        });
-    });
-    return r;
-}
-
-/// apply<H>(v) (apply.hpp) for fixed: as v * H::value (wide accumulator), bit for bit, skipping
-/// the entries of the constant that are 0. More specialised than apply.hpp's generic form, which
-/// would truncate and saturate every product and partial sum.
-template <class H, class Int, int F, std::size_t R>
-    requires detail::matrix_holder<H> &&
-             (std::remove_cvref_t<decltype(H::value)>::row_count == R) &&
-             std::same_as<typename std::remove_cvref_t<decltype(H::value)>::value_type,
-                          fixed<Int, F>>
-[[nodiscard]] constexpr vec<fixed<Int, F>, std::remove_cvref_t<decltype(H::value)>::col_count>
-apply(const vec<fixed<Int, F>, R>& v) noexcept {
-    constexpr std::size_t C = std::remove_cvref_t<decltype(H::value)>::col_count;
-    constexpr auto P = detail::constant_pattern_v<H>;
-    vec<fixed<Int, F>, C> r{};
-    detail::fixed_static_for<C>([&](auto j) {
-        constexpr std::size_t J = decltype(j)::value;
-        detail::fixed_accumulator<Int, F> acc;
-        detail::fixed_static_for<R>([&](auto i) {
-            constexpr std::size_t I = decltype(i)::value;
-            if constexpr (P.e[I][J] != entry::zero)
-                acc.add(v.elems[I].raw(), detail::constant_dense_v<H>.rows[I].elems[J].raw());
-        });
-        r.elems[J] = acc.result();
-    });
-    return r;
 }
 
 }  // namespace cxform

@@ -4,11 +4,13 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <type_traits>
 #include <utility>
 
 #include "config.hpp"
 #include "detail/preconditions.hpp"
+#include "fixed.hpp"
 #include "mat.hpp"
 #include "scalar.hpp"
 #include "vec.hpp"
@@ -217,6 +219,10 @@ template <class T>
 struct one_is_exact : std::bool_constant<std::is_arithmetic_v<T>> {};
 template <class T>
 inline constexpr bool one_is_exact_v = one_is_exact<T>::value;
+/// A structural one is exact for a fixed type that can represent 1 (q16_16: T(1) * x == x);
+/// not for q15/q31, whose T(1) saturates to 1 − 2^-FracBits.
+template <class Int, int F>
+struct one_is_exact<fixed<Int, F>> : std::bool_constant<(F < std::numeric_limits<Int>::digits)> {};
 
 /// The structure of A·B: entry (i, j) is zero when every term A(i,k)·B(k,j) has a zero factor;
 /// one when exactly one term survives, both its factors are one and `exact_one` (the scalar's
@@ -322,6 +328,23 @@ template <class T, auto KA, auto KB, class GA, class GB>
     constexpr std::size_t first = first_live_term(KA, KB, 0);
     if constexpr (first == n) {
         return T(0);
+    } else if constexpr (is_fixed_v<T>) {
+        // Fixed point: the surviving products summed exactly in the wide accumulator, shifted
+        // and saturated once, as fixed.hpp's dense products do. A skipped term adds exactly 0 to
+        // an exact sum and a structural one is multiplied as T(1), like the dense product
+        // multiplies by it, so the result is the dense one bit for bit.
+        fixed_accumulator<typename T::rep, T::frac_bits> acc;
+        [&]<std::size_t... I>(std::index_sequence<I...>) {
+            (
+                [&] {
+                    constexpr std::size_t k = first + I;
+                    if constexpr (KA.k[k] != entry::zero && KB.k[k] != entry::zero)
+                        acc.add(structured_factor<T, KA.k[k], k>(ga).raw(),
+                                structured_factor<T, KB.k[k], k>(gb).raw());
+                }(),
+                ...);
+        }(std::make_index_sequence<n - first>{});
+        return acc.result();
     } else {
         T s = structured_term<T, KA.k[first], KB.k[first], first>(ga, gb);
         [&]<std::size_t... I>(std::index_sequence<I...>) {
@@ -345,17 +368,15 @@ template <std::size_t N, class F>
 
 }  // namespace detail
 
-/// Row vector times structured matrix, v' = v S (the book's convention): element j sums
-/// v[i] · S(i, j) over the rows i where S(i, j) is not structurally zero, multiplying only by the
-/// general entries. Equals v * dense(S) as stated above (same bits but for the sign of a zero).
-template <scalar T, std::size_t R, std::size_t C, pattern<R, C> P>
-[[nodiscard]] constexpr vec<T, C> operator*(const vec<T, R>& v,
-                                            const structured_mat<T, R, C, P>& s) noexcept {
+namespace detail {
+// v * S: element j sums v[i] · S(i, j) over the rows i where S(i, j) is not structurally zero.
+template <class T, std::size_t R, std::size_t C, pattern<R, C> P>
+[[nodiscard, gnu::always_inline]] constexpr vec<T, C> vec_times_structured(
+    const vec<T, R>& v, const structured_mat<T, R, C, P>& s) noexcept {
     vec<T, C> r{};
-    detail::static_for<C>([&](auto j) {
+    static_for<C>([&](auto j) {
         constexpr std::size_t J = decltype(j)::value;
-        r.elems[J] = detail::structured_dot<T, detail::general_kinds<R>(),
-                                            detail::column_kinds(P, J)>(
+        r.elems[J] = structured_dot<T, general_kinds<R>(), column_kinds(P, J)>(
             [&](auto i) -> const T& { return v.elems[decltype(i)::value]; },
             [&](auto i) -> const T& {
                 constexpr std::size_t idx = P.storage_index(decltype(i)::value, J);
@@ -364,16 +385,14 @@ template <scalar T, std::size_t R, std::size_t C, pattern<R, C> P>
     });
     return r;
 }
-
-/// Structured matrix times column vector (the column-vector convention): element i sums
-/// S(i, k) · v[k] over the non-zero entries of row i. Equals dense(S) * v as stated above.
-template <scalar T, std::size_t R, std::size_t C, pattern<R, C> P>
-[[nodiscard]] constexpr vec<T, R> operator*(const structured_mat<T, R, C, P>& s,
-                                            const vec<T, C>& v) noexcept {
+// S * v: element i sums S(i, k) · v[k] over the non-zero entries of row i.
+template <class T, std::size_t R, std::size_t C, pattern<R, C> P>
+[[nodiscard, gnu::always_inline]] constexpr vec<T, R> structured_times_vec(
+    const structured_mat<T, R, C, P>& s, const vec<T, C>& v) noexcept {
     vec<T, R> r{};
-    detail::static_for<R>([&](auto i) {
+    static_for<R>([&](auto i) {
         constexpr std::size_t I = decltype(i)::value;
-        r.elems[I] = detail::structured_dot<T, detail::row_kinds(P, I), detail::general_kinds<C>()>(
+        r.elems[I] = structured_dot<T, row_kinds(P, I), general_kinds<C>()>(
             [&](auto k) -> const T& {
                 constexpr std::size_t idx = P.storage_index(I, decltype(k)::value);
                 return s.stored[idx];
@@ -381,6 +400,39 @@ template <scalar T, std::size_t R, std::size_t C, pattern<R, C> P>
             [&](auto k) -> const T& { return v.elems[decltype(k)::value]; });
     });
     return r;
+}
+}  // namespace detail
+
+/// Row vector times structured matrix, v' = v S (the book's convention): element j sums
+/// v[i] · S(i, j) over the rows i where S(i, j) is not structurally zero, multiplying only by the
+/// general entries. Equals v * dense(S) as stated above (same bits but for the sign of a zero;
+/// for fixed point, bit for bit: the wide accumulator of fixed.hpp).
+template <scalar T, std::size_t R, std::size_t C, pattern<R, C> P>
+[[nodiscard]] constexpr vec<T, C> operator*(const vec<T, R>& v,
+                                            const structured_mat<T, R, C, P>& s) noexcept {
+    return detail::vec_times_structured(v, s);
+}
+
+/// Structured matrix times column vector (the column-vector convention): element i sums
+/// S(i, k) · v[k] over the non-zero entries of row i. Equals dense(S) * v as stated above.
+template <scalar T, std::size_t R, std::size_t C, pattern<R, C> P>
+[[nodiscard]] constexpr vec<T, R> operator*(const structured_mat<T, R, C, P>& s,
+                                            const vec<T, C>& v) noexcept {
+    return detail::structured_times_vec(s, v);
+}
+
+/// v * S and S * v for fixed point: the same products, declared again only because fixed.hpp's
+/// dense fixed-point products (any matrix_like) and the generic ones above would otherwise be
+/// equally good matches; these are more specialised than both.
+template <class Int, int F, std::size_t R, std::size_t C, pattern<R, C> P>
+[[nodiscard]] constexpr vec<fixed<Int, F>, C> operator*(
+    const vec<fixed<Int, F>, R>& v, const structured_mat<fixed<Int, F>, R, C, P>& s) noexcept {
+    return detail::vec_times_structured(v, s);
+}
+template <class Int, int F, std::size_t R, std::size_t C, pattern<R, C> P>
+[[nodiscard]] constexpr vec<fixed<Int, F>, R> operator*(
+    const structured_mat<fixed<Int, F>, R, C, P>& s, const vec<fixed<Int, F>, C>& v) noexcept {
+    return detail::structured_times_vec(s, v);
 }
 
 /// The product of two structured matrices, structured: its pattern is product_pattern(PA, PB)
@@ -591,60 +643,50 @@ template <field_scalar T, std::size_t R, std::size_t C, pattern<R, C> P>
     });
 }
 
+namespace detail {
+// a ∘ m (StructuredLeft) or m ∘ a, ∘ being + or −, M dense: the dense result; where a has a
+// structural zero, m's entry is copied (negated for a − m), with no arithmetic on it.
+template <char Op, bool StructuredLeft, class T, std::size_t R, std::size_t C, pattern<R, C> P>
+[[nodiscard, gnu::always_inline]] constexpr mat<T, R, C> plus_minus_dense(
+    const structured_mat<T, R, C, P>& a, const mat<T, R, C>& m) noexcept {
+    mat<T, R, C> r = m;
+    static_for<R>([&](auto i) {
+        static_for<C>([&](auto j) {
+            constexpr std::size_t I = decltype(i)::value, J = decltype(j)::value;
+            T& x = r.rows[I].elems[J];
+            if constexpr (P.e[I][J] == entry::zero) {
+                if constexpr (Op == '-' && StructuredLeft) x = -x;
+            } else if constexpr (Op == '+') {
+                x = StructuredLeft ? structured_entry<I, J>(a) + x : x + structured_entry<I, J>(a);
+            } else {
+                x = StructuredLeft ? structured_entry<I, J>(a) - x : x - structured_entry<I, J>(a);
+            }
+        });
+    });
+    return r;
+}
+}  // namespace detail
+
 /// A + M, M + A, A − M, M − A with M dense: the dense result, A's structural zeros copying M.
 template <scalar T, std::size_t R, std::size_t C, pattern<R, C> P>
 [[nodiscard]] constexpr mat<T, R, C> operator+(const structured_mat<T, R, C, P>& a,
                                                const mat<T, R, C>& m) noexcept {
-    mat<T, R, C> r = m;
-    detail::static_for<R>([&](auto i) {
-        detail::static_for<C>([&](auto j) {
-            constexpr std::size_t I = decltype(i)::value, J = decltype(j)::value;
-            if constexpr (P.e[I][J] != entry::zero)
-                r.rows[I].elems[J] = detail::structured_entry<I, J>(a) + m.rows[I].elems[J];
-        });
-    });
-    return r;
+    return detail::plus_minus_dense<'+', true>(a, m);
 }
 template <scalar T, std::size_t R, std::size_t C, pattern<R, C> P>
 [[nodiscard]] constexpr mat<T, R, C> operator+(const mat<T, R, C>& m,
                                                const structured_mat<T, R, C, P>& a) noexcept {
-    mat<T, R, C> r = m;
-    detail::static_for<R>([&](auto i) {
-        detail::static_for<C>([&](auto j) {
-            constexpr std::size_t I = decltype(i)::value, J = decltype(j)::value;
-            if constexpr (P.e[I][J] != entry::zero)
-                r.rows[I].elems[J] = m.rows[I].elems[J] + detail::structured_entry<I, J>(a);
-        });
-    });
-    return r;
+    return detail::plus_minus_dense<'+', false>(a, m);
 }
 template <scalar T, std::size_t R, std::size_t C, pattern<R, C> P>
 [[nodiscard]] constexpr mat<T, R, C> operator-(const structured_mat<T, R, C, P>& a,
                                                const mat<T, R, C>& m) noexcept {
-    mat<T, R, C> r{};
-    detail::static_for<R>([&](auto i) {
-        detail::static_for<C>([&](auto j) {
-            constexpr std::size_t I = decltype(i)::value, J = decltype(j)::value;
-            if constexpr (P.e[I][J] == entry::zero)
-                r.rows[I].elems[J] = -m.rows[I].elems[J];
-            else
-                r.rows[I].elems[J] = detail::structured_entry<I, J>(a) - m.rows[I].elems[J];
-        });
-    });
-    return r;
+    return detail::plus_minus_dense<'-', true>(a, m);
 }
 template <scalar T, std::size_t R, std::size_t C, pattern<R, C> P>
 [[nodiscard]] constexpr mat<T, R, C> operator-(const mat<T, R, C>& m,
                                                const structured_mat<T, R, C, P>& a) noexcept {
-    mat<T, R, C> r = m;
-    detail::static_for<R>([&](auto i) {
-        detail::static_for<C>([&](auto j) {
-            constexpr std::size_t I = decltype(i)::value, J = decltype(j)::value;
-            if constexpr (P.e[I][J] != entry::zero)
-                r.rows[I].elems[J] = m.rows[I].elems[J] - detail::structured_entry<I, J>(a);
-        });
-    });
-    return r;
+    return detail::plus_minus_dense<'-', false>(a, m);
 }
 
 /// The transpose, keeping the structure (transpose_pattern(P)); no arithmetic.
