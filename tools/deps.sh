@@ -6,7 +6,9 @@
 # package is for.
 set -euo pipefail
 
-main=(g++ cmake ninja-build)
+# cxform-bake (the main job) parses its command line with CLI11 and reads glTF with tinygltf
+# (which needs nlohmann/json): header-only Debian packages.
+main=(g++ cmake ninja-build libcli11-dev libtinygltf-dev nlohmann-json3-dev)
 all=("${main[@]}" pkg-config clang catch2 libmpfr-dev libgmp-dev libeigen3-dev libglm-dev
      libbenchmark-dev
      gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi
