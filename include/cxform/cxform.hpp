@@ -15,6 +15,7 @@
 #include "fixed.hpp"
 #include "geometry.hpp"
 #include "homogeneous.hpp"
+#include "kind.hpp"
 #include "mat.hpp"
 #include "math.hpp"
 #include "orthogonalize.hpp"
