@@ -8,6 +8,8 @@
 #include <cxform/shear.hpp>
 #include <cxform/structure.hpp>
 
+#include <limits>
+
 namespace {
 using namespace cxform;
 
@@ -114,3 +116,16 @@ static_assert(!multipliable<vec3d, affine3d>);
 static_assert(!multipliable<affine3d, mat3f>);
 static_assert(!multipliable<affine3d, mat2d>);
 }  // namespace
+
+// is_rigid is is_orthogonal of the linear part, with its one tolerance orthogonal_tolerance<T, N>
+// (8·N ε per entry of L Lᵀ − I: 24 ε in 3D): (1 + 11 ε)² − 1 = 22 ε passes, (1 + 13 ε)² − 1 = 26 ε
+// does not.
+namespace rigid_tolerance {
+using namespace cxform;
+constexpr double e = std::numeric_limits<double>::epsilon();
+constexpr mat3d near(double d) { return {{{1 + d, 0, 0}, {0, 1, 0}, {0, 0, 1}}}; }
+static_assert(is_rigid(affine3d{near(11 * e), {1, 2, 3}}) && is_orthogonal(near(11 * e)));
+static_assert(!is_rigid(affine3d{near(13 * e), {1, 2, 3}}) && !is_orthogonal(near(13 * e)));
+static_assert(is_rigid(affine3d{near(13 * e), {}}, 32 * e) && is_orthogonal(near(13 * e), 32 * e));
+static_assert(orthogonal_tolerance<double, 3> == 24 * e);
+}  // namespace rigid_tolerance

@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 
+#include "classify.hpp"
 #include "config.hpp"
 #include "detail/preconditions.hpp"
 #include "mat.hpp"
@@ -186,22 +187,15 @@ template <field_scalar T, std::size_t N>
     return affine<T, N>{*li, -(a.translation * *li)};
 }
 
-/// True when the linear part is orthonormal (L Lᵀ = I) within `tolerance` per entry: a rotation
-/// or reflection, so `rigid_inverse` applies. The default tolerance is 32 epsilon.
+/// True when the linear part is orthonormal (L Lᵀ = I): is_orthogonal(a.linear, tolerance) of
+/// classify.hpp, with its default tolerance orthogonal_tolerance<T, N> (8·N ε per entry of L Lᵀ −
+/// I). A rotation or reflection, so `rigid_inverse` applies. False, never a compile error, for
+/// NaN or infinite entries.
 template <field_scalar T, std::size_t N>
 [[nodiscard]] constexpr bool is_rigid(const affine<T, N>& a,
-                                      T tolerance = T(32) * std::numeric_limits<T>::epsilon()) noexcept {
-    // Screen by comparison first: a NaN, infinite or huge entry is not rigid, and must not reach
-    // the arithmetic (a constant evaluator would reject it instead of answering false).
-    for (const auto& row : a.linear.rows)
-        for (const auto& x : row)
-            if (!(x <= T(2) && T(-2) <= x)) return false;
-    for (std::size_t i = 0; i < N; ++i)
-        for (std::size_t j = 0; j < N; ++j) {
-            const T d = dot(a.linear.rows[i], a.linear.rows[j]) - T(i == j ? 1 : 0);
-            if (!(d <= tolerance && -tolerance <= d)) return false;
-        }
-    return true;
+                                      const std::type_identity_t<T>& tolerance =
+                                          orthogonal_tolerance<T, N>) noexcept {
+    return is_orthogonal(a.linear, tolerance);
 }
 
 /// Inverse of a rigid transform (orthonormal linear part: rotations, reflections, translations):
