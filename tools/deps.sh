@@ -10,7 +10,7 @@ set -euo pipefail
 # (which needs nlohmann/json): header-only Debian packages.
 main=(g++ cmake ninja-build libcli11-dev libtinygltf-dev nlohmann-json3-dev)
 all=("${main[@]}" pkg-config clang catch2 libmpfr-dev libgmp-dev libeigen3-dev libglm-dev
-     libbenchmark-dev
+     libbenchmark-dev libtinyobjloader-dev
      gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi
      libclang-rt-14-dev libfuzzer-14-dev
      clang-19 libclang-rt-19-dev
