@@ -143,13 +143,21 @@ public:
 
     void line(std::string_view s, std::size_t no) {
         line_ = no;
-        for (char c : s) {
-            const auto u = static_cast<unsigned char>(c);
-            if ((u < 0x20 && !is_space(c)) || u == 0x7f)
-                fail(file_, no, "control byte " + std::to_string(u) + " (not a text OBJ file?)");
+        // One pass: control bytes are refused, a '#' ends the statement.
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            const auto u = static_cast<unsigned char>(s[i]);
+            if (u < 0x20 || u == 0x7f) {
+                if (!is_space(s[i])) fail(file_, no, "control byte " + std::to_string(u) + " (not a text OBJ file?)");
+            } else if (u == '#') {
+                for (std::size_t j = i + 1; j < s.size(); ++j) {
+                    const auto v = static_cast<unsigned char>(s[j]);
+                    if ((v < 0x20 && !is_space(s[j])) || v == 0x7f)
+                        fail(file_, no, "control byte " + std::to_string(v) + " (not a text OBJ file?)");
+                }
+                s = s.substr(0, i);
+                break;
+            }
         }
-        const std::size_t hash = s.find('#');
-        if (hash != std::string_view::npos) s = s.substr(0, hash);
         split(s, f_);
         if (f_.n == 0) return;
         const std::string_view k = f_.f[0];
@@ -169,11 +177,12 @@ public:
 
 private:
     T number(std::string_view t) {
-        if (!looks_numeric(t))
-            fail(file_, line_, "'" + std::string(t.substr(0, 32)) + "' is not a finite decimal number");
         try {
             return parse_number<T>(t, 0);
         } catch (const input_error& e) {
+            // Only on the error path: say "not a number" for nan, inf, hex, words.
+            if (!looks_numeric(t))
+                fail(file_, line_, "'" + std::string(t.substr(0, 32)) + "' is not a finite decimal number");
             fail(file_, line_, e.what());
         }
     }
@@ -351,7 +360,7 @@ obj_mesh<T> read_obj(byte_source& in, const std::string& file) {
     // A fixed buffer: lines are at most obj_max_line bytes, so a chunk plus the carried-over
     // part of a line always fits.
     constexpr std::size_t chunk = 1u << 20;
-    const auto buf = std::make_unique<char[]>(chunk + obj_max_line + 2);
+    const std::unique_ptr<char[]> buf(new char[chunk + obj_max_line + 2]);  // not zeroed: always written first
     std::size_t have = 0, line_no = 0;
     bool eof = false;
     while (!eof || have > 0) {
