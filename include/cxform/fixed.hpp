@@ -17,6 +17,7 @@
 #include "config.hpp"
 #include "detail/preconditions.hpp"
 #include "mat.hpp"
+#include "math/detail/fp.hpp"
 #include "scalar.hpp"
 #include "vec.hpp"
 
@@ -88,7 +89,7 @@ public:
     /// of raw() to F, the scaling by 2^-FracBits is exact.
     template <std::floating_point F>
     [[nodiscard]] constexpr explicit operator F() const noexcept {
-        constexpr F down = F(1) / pow2<F>(FracBits);
+        constexpr F down = F(1) / detail::pow2<F>(FracBits);
         return static_cast<F>(raw_) * down;
     }
 
@@ -149,12 +150,6 @@ private:
         n = n > limit ? limit : n < -limit ? -limit : n;
         return n * (std::int64_t(1) << FracBits);
     }
-    template <class W>
-    static constexpr W pow2(int e) noexcept {
-        W s = W(1);
-        for (int i = 0; i < e; ++i) s = s * W(2);
-        return s;
-    }
     template <class F>
     static constexpr Int from_floating(F x) noexcept {
         if (is_nan(x)) {
@@ -168,7 +163,7 @@ private:
         using W = std::conditional_t<(sizeof(F) > sizeof(double)), F,
                                      std::conditional_t<(sizeof(F) <= sizeof(float) &&
                                                          sizeof(Int) <= 2), float, double>>;
-        constexpr W scale = pow2<W>(FracBits);
+        constexpr W scale = detail::pow2<W>(FracBits);
         // The bounds scaled down by a power of two (exact), so that the comparisons come before
         // any arithmetic: ±inf and huge x saturate without overflowing.
         constexpr W hi = (W((std::numeric_limits<Int>::max)()) + W(0.5)) / scale;

@@ -192,13 +192,11 @@ constexpr int length_exponent(const vec<T, N>& v) noexcept {
     }
 }
 
-// v * 2^k, exact (unless a component becomes subnormal), in two factors so that each power of
-// two is representable even for |k| beyond the exponent range.
+// v * 2^k component by component (math/detail/fp.hpp's scale_by_pow2: exact unless a component
+// becomes subnormal, any k).
 template <class T, std::size_t N>
 constexpr vec<T, N> scale_by_pow2(vec<T, N> v, int k) noexcept {
-    const int k1 = k / 2;
-    const T f1 = cxform::ldexp(T(1), k1), f2 = cxform::ldexp(T(1), k - k1);
-    for (auto& e : v) e = e * f1 * f2;
+    for (auto& e : v) e = scale_by_pow2(e, k);
     return v;
 }
 

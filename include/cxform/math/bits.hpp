@@ -48,13 +48,13 @@ template <ieee_floating T>
     if (detail::exactly_equal(x, T(0)) || !is_finite(x)) return x;
     using L = std::numeric_limits<T>;
     constexpr int cap = 2 * (L::max_exponent - L::min_exponent + L::digits);
-    if (e > cap) e = cap;  // beyond any finite result: keeps the loop in scale2 short
+    if (e > cap) e = cap;  // beyond any finite result: keeps the loop in scale_by_pow2 short
     if (e < -cap) e = -cap;
     const T ax = x < T(0) ? -x : x;
     // Overflow would be an error in a constant expression: produce the infinity directly.
     if (e > 0 && detail::exponent_of(ax) + e > std::numeric_limits<T>::max_exponent - 1)
         return x < T(0) ? -std::numeric_limits<T>::infinity() : std::numeric_limits<T>::infinity();
-    return detail::scale2(x, e);
+    return detail::scale_by_pow2(x, e);
 }
 
 /// The result of frexp: x = mantissa * 2^exponent with 0.5 <= |mantissa| < 1.
@@ -70,7 +70,7 @@ template <ieee_floating T>
 [[nodiscard]] constexpr frexp_result<T> frexp(T x) noexcept {
     if (detail::exactly_equal(x, T(0)) || !is_finite(x)) return {x, 0};
     const int e = detail::exponent_of(x) + 1;
-    return {detail::scale2(x, -e), e};
+    return {detail::scale_by_pow2(x, -e), e};
 }
 
 /// Rounds toward zero, exact; trunc(-0.5) = -0.0; infinities and NaN are returned as they are.
@@ -121,7 +121,7 @@ constexpr fmod_parts<T> fmod_core(T x, T y) noexcept {
     bool odd = false;
     if (ax >= ay) {
         const int k = exponent_of(ax) - exponent_of(ay);
-        T s = scale2(ay, k);  // exact, and finite: its exponent is that of ax
+        T s = scale_by_pow2(ay, k);  // exact, and finite: its exponent is that of ax
         for (int j = k; j >= 0; --j, s = s * T(0.5)) {  // halving ay * 2^j is exact
             if (ax >= s) {
                 ax = ax - s;  // exact: s <= ax < 2s

@@ -133,7 +133,7 @@ constexpr T atan2_impl(T y, T x) noexcept {
             // atan(q) = q (1 - q^2/3 ...) rounds to q; beside pi it vanishes.
             r = xneg ? C::pi_hi + (C::pi_lo - ay / ax) : ay / ax;
         } else {
-            const T ys = scale2(ay, -ex), xs = scale2(ax, -ex);  // exact, x in [1, 2)
+            const T ys = scale_by_pow2(ay, -ex), xs = scale_by_pow2(ax, -ex);  // exact, x in [1, 2)
             dd<T> a = atan_ratio(dd<T>{ys, T(0)}, dd<T>{xs, T(0)});
             if (xneg) a = pi_minus(a);
             r = a.hi + a.lo;

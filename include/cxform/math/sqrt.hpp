@@ -86,7 +86,7 @@ template <ieee_floating T>
         } else {
             const int e = detail::exponent_of(x);
             const int k = (e >= 0 ? e : e - 1) / 2;  // floor(e / 2)
-            return detail::scale2(detail::sqrt_unit(detail::scale2(x, -2 * k)), k);
+            return detail::scale_by_pow2(detail::sqrt_unit(detail::scale_by_pow2(x, -2 * k)), k);
         }
     }
 }

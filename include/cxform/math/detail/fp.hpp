@@ -119,8 +119,10 @@ template <class T>
 }
 
 /// x * 2^k, exact unless the result is subnormal or overflows (rounded then, like std::ldexp).
+/// The one helper for scaling by a power of two (vec.hpp adds the vector overload).
 template <class T>
-[[nodiscard]] constexpr T scale2(T x, int k) noexcept {
+    requires std::is_floating_point_v<T>
+[[nodiscard]] constexpr T scale_by_pow2(T x, int k) noexcept {
     constexpr int emax = std::numeric_limits<T>::max_exponent - 1;
     constexpr int emin = std::numeric_limits<T>::min_exponent - 1;
     while (k > emax) {
@@ -191,7 +193,7 @@ struct int_decomposition {
 template <class T>
 [[nodiscard]] constexpr int_decomposition decompose(T x) noexcept {
     const int ex = exponent_of(x) - (digits<T> - 1);
-    return {static_cast<std::uint64_t>(scale2(x, -ex)), ex};
+    return {static_cast<std::uint64_t>(scale_by_pow2(x, -ex)), ex};
 }
 
 }  // namespace cxform::detail

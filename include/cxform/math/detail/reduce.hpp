@@ -132,10 +132,10 @@ constexpr reduced<T> reduce_huge(T ax) noexcept {
         P[i + 4] = static_cast<std::uint32_t>(carry);
     }
     // r = f pi/2 = P 2^(-255 - lz): four exact 32-bit pieces, summed from the top.
-    const T a = scale2(T(P[7]), -31 - lz);
-    const T b = scale2(T(P[6]), -63 - lz);
-    const T c = scale2(T(P[5]), -95 - lz);
-    const T e = scale2(T(P[4]), -127 - lz);
+    const T a = scale_by_pow2(T(P[7]), -31 - lz);
+    const T b = scale_by_pow2(T(P[6]), -63 - lz);
+    const T c = scale_by_pow2(T(P[5]), -95 - lz);
+    const T e = scale_by_pow2(T(P[4]), -127 - lz);
     const dd<T> s = fast_two_sum(a, b);
     const dd<T> r = fast_two_sum(s.hi, s.lo + (c + e));
     return neg ? reduced<T>{-r.hi, -r.lo, q} : reduced<T>{r.hi, r.lo, q};
