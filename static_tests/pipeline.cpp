@@ -31,12 +31,23 @@ constexpr auto p = pipeline(rz, sc, sh);
 constexpr vec3d v{1.5, -2.0, 3.25};
 
 // Applied in order, each step's own product: p(v) == v R S H, bit for bit.
-static_assert(p(v) == v * rz * sc * sh && apply(p, v) == p(v));
+static_assert(p(v) == v * rz * sc * sh);
 static_assert(pipeline(sc)(v) == v * sc);
 
-// Length, steps and their compile-time structures.
-static_assert(p.size == 3 && decltype(length(p))::value == 3);
-static_assert(length(p) == hana::size_c<3>);
+// Step count, steps and their compile-time structures.
+static_assert(p.size == 3 && decltype(step_count(p))::value == 3);
+static_assert(step_count(p) == hana::size_c<3>);
+// The old spellings, deprecated for one release, still work: apply(p, v) is p(v), length(p) is
+// step_count(p).
+#if defined(__GNUC__)
+#  pragma GCC diagnostic push
+#  pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+#endif
+static_assert(apply(p, v) == p(v) && length(p) == step_count(p));
+#if defined(__GNUC__)
+#  pragma GCC diagnostic pop
+#endif
+// A deprecated alias is deprecated: a -Werror build that calls it fails (fail/).
 static_assert(step<1>(p) == sc && step(p, hana::size_c<2>) == sh);
 static_assert(structures(p) == hana::make_tuple(rotation_z_pattern, scale3_pattern, shear_xz_pattern));
 

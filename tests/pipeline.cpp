@@ -32,7 +32,6 @@ TEST_CASE("pipelines apply their steps in order", "[pipeline]") {
         const vec3d v{opaque(x(rng)), opaque(x(rng)), opaque(x(rng))};
         // Bit for bit the chained products: the pipeline adds no arithmetic of its own.
         CHECK(p(v) == v * rz * sc * rx * sh);
-        CHECK(apply(p, v) == p(v));
         // The folded matrix: same transform up to rounding (associativity).
         const auto m = compose(p);
         STATIC_REQUIRE(decltype(compose(pipeline(rz, sc)))::structure == pattern_from<3, 3>("gg0 gg0 00g"));
@@ -52,7 +51,7 @@ TEST_CASE("pipeline of run-time 2D transforms", "[pipeline]") {
     // cxform's rotation is exact at multiples of 90°: (1, 0) -> (0, 1) -> (0.5, 1) -> (1, 4).
     CHECK(p(vec2d{opaque(1.0), opaque(0.0)}) == vec2d{1.0, 4.0});
     CHECK(determinant(p) == 8.0);
-    STATIC_REQUIRE(decltype(length(p))::value == 3);
+    STATIC_REQUIRE(decltype(step_count(p))::value == 3);
 }
 
 TEST_CASE("pipelines with affine steps move points, not directions", "[pipeline]") {

@@ -89,18 +89,26 @@ template <class... Steps>
     return {boost::hana::make_tuple(std::forward<Steps>(steps)...)};
 }
 
-/// p(v): v sent through p's steps in order.
+/// p(v), under a name that also meant apply<M>(v) (apply.hpp): write p(v). Kept one release.
 template <class... Steps, class V>
     requires chainable<V, Steps...>
-[[nodiscard]] constexpr auto apply(const pipeline_of<Steps...>& p, const V& v) noexcept {
+[[deprecated("use p(v)")]] [[nodiscard]] constexpr auto apply(const pipeline_of<Steps...>& p,
+                                                              const V& v) noexcept {
     return p(v);
 }
 
 /// The number of steps, as a Hana integral constant (usable in constant expressions even when p
-/// is not).
+/// is not); p.size is the same number as a std::size_t.
 template <class... Steps>
-[[nodiscard]] constexpr auto length(const pipeline_of<Steps...>& p) noexcept {
+[[nodiscard]] constexpr auto step_count(const pipeline_of<Steps...>& p) noexcept {
     return boost::hana::length(p.steps);
+}
+
+/// step_count(p), under the name of vec.hpp's length(v) (the norm). Kept one release.
+template <class... Steps>
+[[deprecated("use step_count(p)")]] [[nodiscard]] constexpr auto length(
+    const pipeline_of<Steps...>& p) noexcept {
+    return step_count(p);
 }
 
 /// Step i (a Hana index: `step(p, hana::size_c<1>)`, or `step<1>(p)`).
