@@ -1,4 +1,5 @@
 // static_assert suite for <cxform/projection.hpp>: orthographic projection (book §5.3).
+#include <type_traits>
 #include <cxform/approx.hpp>
 #include <cxform/classify.hpp>
 #include <cxform/projection.hpp>
@@ -44,3 +45,6 @@ static_assert(try_projection(vec3d{0, 0, -3}).value() == projection_xy());
 static_assert(!try_projection(vec3d{0, 0, 0}));
 static_assert(!try_projection(vec2d{0, std::numeric_limits<double>::infinity()}));
 }  // namespace
+
+// The type aliases name what the cardinal projections return (as rotation_z_mat and scale3_mat do).
+static_assert(std::is_same_v<decltype(cxform::projection_xz<float>()), cxform::projection_xz_mat<float>>);

@@ -1,4 +1,5 @@
 // static_assert suite for <cxform/reflection.hpp>: reflection (book §5.4).
+#include <type_traits>
 #include <cxform/approx.hpp>
 #include <cxform/classify.hpp>
 #include <cxform/reflection.hpp>
@@ -44,3 +45,6 @@ static_assert(try_reflection(vec2d{0, 0.5}).value() == reflection_x());
 static_assert(!try_reflection(vec3d{0, 0, 0}));
 static_assert(!try_reflection(vec3d{std::numeric_limits<double>::quiet_NaN(), 0, 1}));
 }  // namespace
+
+// The type aliases name what the cardinal reflections return (as rotation_z_mat and scale3_mat do).
+static_assert(std::is_same_v<decltype(cxform::reflection_xz<float>()), cxform::reflection_xz_mat<float>>);

@@ -1,4 +1,5 @@
 // static_assert suite for <cxform/shear.hpp>: shearing (book §5.5).
+#include <type_traits>
 #include <cxform/approx.hpp>
 #include <cxform/classify.hpp>
 #include <cxform/shear.hpp>
@@ -45,3 +46,6 @@ static_assert(fv * cxform::scale(q16_16(3), q16_16(-0.25)) == cxform::vec<q16_16
 static_assert(cxform::reflection_x<q15>()[1][1] == q15::lowest());  // exactly −1 in Q15
 static_assert(fv * cxform::reflection_y<q16_16>() == cxform::vec<q16_16, 2>{q16_16(-1), q16_16(2)});
 }  // namespace
+
+// The type aliases name what the cardinal shears return (as rotation_z_mat and scale3_mat do).
+static_assert(std::is_same_v<decltype(cxform::shear_xz(0.5f, 0.25f)), cxform::shear_xz_mat<float>>);

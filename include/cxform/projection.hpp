@@ -25,30 +25,42 @@ inline constexpr pattern<3, 3> projection_xy_pattern = pattern_from<3, 3>("100 0
 inline constexpr pattern<3, 3> projection_xz_pattern = pattern_from<3, 3>("100 000 001");
 inline constexpr pattern<3, 3> projection_yz_pattern = pattern_from<3, 3>("000 010 001");
 
+/// The types of the cardinal projections (as rotation_z_mat, scale3_mat): constant structured_mats.
+template <scalar T>
+using projection_x_mat = structured_mat<T, 2, 2, projection_x_pattern>;
+template <scalar T>
+using projection_y_mat = structured_mat<T, 2, 2, projection_y_pattern>;
+template <scalar T>
+using projection_xy_mat = structured_mat<T, 3, 3, projection_xy_pattern>;
+template <scalar T>
+using projection_xz_mat = structured_mat<T, 3, 3, projection_xz_pattern>;
+template <scalar T>
+using projection_yz_mat = structured_mat<T, 3, 3, projection_yz_pattern>;
+
 /// P_x, projection onto the x axis in 2D (book §5.3.1: S([0, 1], 0) = [[1, 0], [0, 0]]):
 /// v' = v P_x = (x, 0). A structured_mat with no stored entry; any scalar.
 template <scalar T = double>
-[[nodiscard]] constexpr structured_mat<T, 2, 2, projection_x_pattern> projection_x() noexcept {
+[[nodiscard]] constexpr projection_x_mat<T> projection_x() noexcept {
     return {};
 }
 /// P_y, projection onto the y axis in 2D (book §5.3.1: S([1, 0], 0) = [[0, 0], [0, 1]]).
 template <scalar T = double>
-[[nodiscard]] constexpr structured_mat<T, 2, 2, projection_y_pattern> projection_y() noexcept {
+[[nodiscard]] constexpr projection_y_mat<T> projection_y() noexcept {
     return {};
 }
 /// P_xy, projection onto the xy plane in 3D (book §5.3.1: S([0, 0, 1], 0), drops z).
 template <scalar T = double>
-[[nodiscard]] constexpr structured_mat<T, 3, 3, projection_xy_pattern> projection_xy() noexcept {
+[[nodiscard]] constexpr projection_xy_mat<T> projection_xy() noexcept {
     return {};
 }
 /// P_xz, projection onto the xz plane in 3D (book §5.3.1: S([0, 1, 0], 0), drops y).
 template <scalar T = double>
-[[nodiscard]] constexpr structured_mat<T, 3, 3, projection_xz_pattern> projection_xz() noexcept {
+[[nodiscard]] constexpr projection_xz_mat<T> projection_xz() noexcept {
     return {};
 }
 /// P_yz, projection onto the yz plane in 3D (book §5.3.1: S([1, 0, 0], 0), drops x).
 template <scalar T = double>
-[[nodiscard]] constexpr structured_mat<T, 3, 3, projection_yz_pattern> projection_yz() noexcept {
+[[nodiscard]] constexpr projection_yz_mat<T> projection_yz() noexcept {
     return {};
 }
 

@@ -37,30 +37,42 @@ inline constexpr pattern<3, 3> reflection_xy_pattern = pattern_from<3, 3>("100 0
 inline constexpr pattern<3, 3> reflection_xz_pattern = pattern_from<3, 3>("100 0g0 001");
 inline constexpr pattern<3, 3> reflection_yz_pattern = pattern_from<3, 3>("g00 010 001");
 
+/// The types of the cardinal reflections (as rotation_z_mat, scale3_mat): structured_mats storing −1.
+template <scalar T>
+using reflection_x_mat = structured_mat<T, 2, 2, reflection_x_pattern>;
+template <scalar T>
+using reflection_y_mat = structured_mat<T, 2, 2, reflection_y_pattern>;
+template <scalar T>
+using reflection_xy_mat = structured_mat<T, 3, 3, reflection_xy_pattern>;
+template <scalar T>
+using reflection_xz_mat = structured_mat<T, 3, 3, reflection_xz_pattern>;
+template <scalar T>
+using reflection_yz_mat = structured_mat<T, 3, 3, reflection_yz_pattern>;
+
 /// Reflection about the x axis in 2D (book §5.4: S([0, 1], −1) = [[1, 0], [0, −1]]): negates y.
 /// Any scalar (no arithmetic beyond −1). det −1.
 template <scalar T = double>
-[[nodiscard]] constexpr structured_mat<T, 2, 2, reflection_x_pattern> reflection_x() noexcept {
+[[nodiscard]] constexpr reflection_x_mat<T> reflection_x() noexcept {
     return {{detail::minus_one<T>()}};
 }
 /// Reflection about the y axis in 2D (S([1, 0], −1) = [[−1, 0], [0, 1]]): negates x.
 template <scalar T = double>
-[[nodiscard]] constexpr structured_mat<T, 2, 2, reflection_y_pattern> reflection_y() noexcept {
+[[nodiscard]] constexpr reflection_y_mat<T> reflection_y() noexcept {
     return {{detail::minus_one<T>()}};
 }
 /// Reflection about the xy plane in 3D (S([0, 0, 1], −1)): negates z.
 template <scalar T = double>
-[[nodiscard]] constexpr structured_mat<T, 3, 3, reflection_xy_pattern> reflection_xy() noexcept {
+[[nodiscard]] constexpr reflection_xy_mat<T> reflection_xy() noexcept {
     return {{detail::minus_one<T>()}};
 }
 /// Reflection about the xz plane in 3D (S([0, 1, 0], −1)): negates y.
 template <scalar T = double>
-[[nodiscard]] constexpr structured_mat<T, 3, 3, reflection_xz_pattern> reflection_xz() noexcept {
+[[nodiscard]] constexpr reflection_xz_mat<T> reflection_xz() noexcept {
     return {{detail::minus_one<T>()}};
 }
 /// Reflection about the yz plane in 3D (S([1, 0, 0], −1)): negates x.
 template <scalar T = double>
-[[nodiscard]] constexpr structured_mat<T, 3, 3, reflection_yz_pattern> reflection_yz() noexcept {
+[[nodiscard]] constexpr reflection_yz_mat<T> reflection_yz() noexcept {
     return {{detail::minus_one<T>()}};
 }
 
