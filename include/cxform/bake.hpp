@@ -45,16 +45,16 @@ struct geometric_element<normal<T, N>> {
 };
 
 /// One transform prepared for a whole array: its affine form and its normal matrix, computed
-/// once (the normal matrix only when the vertex type has normals: a projection is fine for
-/// points and directions).
-template <class T, std::size_t N, bool with_normals>
+/// once (bake fills the normal matrix only when the vertex type has normals, and leaves it zero
+/// otherwise: a projection, which has none, is fine for points and directions).
+template <class T, std::size_t N>
 struct prepared_transform {
     affine<T, N> a;
     mat<T, N, N> normals;
 };
 
-template <class Member, class T, std::size_t N, bool W>
-constexpr void bake_member(Member& m, const prepared_transform<T, N, W>& x) noexcept {
+template <class Member, class T, std::size_t N>
+constexpr void bake_member(Member& m, const prepared_transform<T, N>& x) noexcept {
     using M = std::remove_cvref_t<Member>;
     if constexpr (is_point_v<M> || is_direction_v<M> || is_normal_v<M>) {
         constexpr bool matches =
@@ -142,7 +142,7 @@ template <class V, std::size_t K, class X>
         using T = typename A::value_type;
         constexpr std::size_t N = A::dimension;
         constexpr bool with_normals = detail::has_normal_member<V>;
-        detail::prepared_transform<T, N, with_normals> x{a, {}};
+        detail::prepared_transform<T, N> x{a, {}};
         if constexpr (with_normals) x.normals = normal_matrix(a);
         std::array<V, K> out = vertices;
         for (auto& vertex : out)
