@@ -236,7 +236,7 @@ constexpr W tan_unit(W v, angle_unit u) noexcept {
 
 /// tan of an angle. Degrees and turns are reduced exactly: multiples of 180° give 0, odd
 /// multiples of 45° give exactly ±1, odd multiples of 90° (poles) give NaN; otherwise the error
-/// is that of tan(x) in radians (<= 1 ulp, measured max 0.59 ulp). Non-finite values give NaN.
+/// is that of tan(x) in radians (<= 1 ulp). Non-finite values give NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T tan(angle<T> a) noexcept {
     if (a.unit == angle_unit::radians) return cxform::tan(a.value);

@@ -94,7 +94,7 @@ template <class H, scalar T, std::size_t R>
     return r;
 }
 
-#if CXFORM_HAS_FLOATING_CLASS_NTTP || defined(CXFORM_DOXYGEN)
+#if CXFORM_HAS_FLOATING_CLASS_NTTP
 /// v * M for a matrix constant M given as a template argument (a structural mat or
 /// structured_mat: `apply<rotation_z(30_deg)>(v)`), generated from M's actual zeros and ones as
 /// apply<H>(v) is. Declared when CXFORM_HAS_FLOATING_CLASS_NTTP is 1 (GCC 11+, Clang 14+);

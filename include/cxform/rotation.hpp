@@ -139,8 +139,8 @@ template <std::floating_point T>
 /// Precondition: |n|² within unit_length_tolerance<T> (4 ε) of 1; in a constant expression a
 /// violation is the compile error `axis_must_be_unit_length`, at run time a checked precondition.
 /// Untrusted axes: try_rotation. Accuracy: each entry within 4 ε (absolute) of the exact matrix
-/// for the given n and θ, given sincos within 1 ulp (measured: 0.96 ε). Cost: ~72 Clang
-/// constexpr steps with a radian angle, ~99 with degrees, sincos included (docs/transforms.md).
+/// for the given n and θ, given sincos within 1 ulp. Measured error and constant-evaluation cost
+/// (Clang steps per call): docs/transforms.md.
 template <std::floating_point T>
 [[nodiscard]] constexpr mat<T, 3, 3> rotation(const vec<T, 3>& n,
                                               const angle<std::type_identity_t<T>>& theta) noexcept {

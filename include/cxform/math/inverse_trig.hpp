@@ -173,7 +173,7 @@ constexpr T acos_impl(T x) noexcept {
 
 }  // namespace detail
 
-/// atan x in radians, in [-pi/2, pi/2]. Error <= 1 ulp, measured max 0.500 ulp (docs/math.md).
+/// atan x in radians, in [-pi/2, pi/2]. Error <= 1 ulp (measured: docs/math.md).
 /// atan(±0) = ±0, atan(±inf) = ±pi/2 (rounded), atan(NaN) = NaN. float is evaluated in double,
 /// rounded once.
 template <ieee_floating T>
@@ -184,8 +184,8 @@ template <ieee_floating T>
         return detail::atan_impl(x);
 }
 
-/// The angle of the point (x, y) in radians, in [-pi, pi] (C's atan2: y first). Error <= 1 ulp,
-/// measured max 0.500 ulp (docs/math.md). Annex F special values: atan2(±0, +0) = ±0, atan2(±0, -0)
+/// The angle of the point (x, y) in radians, in [-pi, pi] (C's atan2: y first). Error <= 1 ulp
+/// (measured: docs/math.md). Annex F special values: atan2(±0, +0) = ±0, atan2(±0, -0)
 /// = ±pi, atan2(±0, x<0) = ±pi, atan2(y>0, ±0) = pi/2, atan2(±inf, +inf) = ±pi/4, atan2(±inf, -inf)
 /// = ±3pi/4, atan2(±y, +inf) = ±0, atan2(±y, -inf) = ±pi, NaN gives NaN.
 template <ieee_floating T>
@@ -198,8 +198,8 @@ template <ieee_floating T>
 }
 
 /// asin x in radians, in [-pi/2, pi/2], for x in [-1, 1] (NaN outside, and for NaN). Computed as
-/// atan(x / sqrt(1 - x^2)) with 1 - x^2 exact; error <= 1 ulp, measured max 0.502 ulp
-/// (docs/math.md).
+/// atan(x / sqrt(1 - x^2)) with 1 - x^2 exact; error <= 1 ulp (measured:
+/// docs/math.md).
 template <ieee_floating T>
 [[nodiscard]] constexpr T asin(T x) noexcept {
     if constexpr (!std::is_same_v<T, detail::eval_t<T>>)
@@ -209,8 +209,8 @@ template <ieee_floating T>
 }
 
 /// acos x in radians, in [0, pi], for x in [-1, 1] (NaN outside, and for NaN); acos(1) = +0.
-/// Computed as atan(sqrt(1 - x^2) / x) with 1 - x^2 exact; error <= 1 ulp, measured max 0.502 ulp
-/// (docs/math.md).
+/// Computed as atan(sqrt(1 - x^2) / x) with 1 - x^2 exact; error <= 1 ulp (measured:
+/// docs/math.md).
 template <ieee_floating T>
 [[nodiscard]] constexpr T acos(T x) noexcept {
     if constexpr (!std::is_same_v<T, detail::eval_t<T>>)

@@ -105,9 +105,9 @@ constexpr sincos_result<T> sincos_impl(T x) noexcept {
 }  // namespace detail
 
 /// sin x, x in radians. Error <= 1 ulp over the whole finite range (exact Payne–Hanek
-/// reduction beyond 2^20 pi/2); measured against MPFR (docs/math.md): max 0.57 ulp, mean 0.25,
-/// for float, double and long double. sin(±0) = ±0, sin(±inf) = sin(NaN) = NaN. float is
-/// evaluated in double and rounded once. About 44 Clang constexpr steps for |x| < 1e5.
+/// reduction beyond 2^20 pi/2), for float, double and long double. sin(±0) = ±0, sin(±inf) =
+/// sin(NaN) = NaN. float is evaluated in double and rounded once. Measured errors against MPFR
+/// and Clang constexpr steps per call: docs/math.md.
 template <ieee_floating T>
 [[nodiscard]] constexpr T sin(T x) noexcept {
     if constexpr (!std::is_same_v<T, detail::eval_t<T>>)
@@ -116,8 +116,8 @@ template <ieee_floating T>
         return detail::sin_impl(x);
 }
 
-/// cos x, x in radians. Error <= 1 ulp over the whole finite range; measured max 0.56 ulp
-/// (docs/math.md). cos(±0) = 1, cos(±inf) = cos(NaN) = NaN.
+/// cos x, x in radians. Error <= 1 ulp over the whole finite range (measured:
+/// docs/math.md). cos(±0) = 1, cos(±inf) = cos(NaN) = NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T cos(T x) noexcept {
     if constexpr (!std::is_same_v<T, detail::eval_t<T>>)
@@ -127,7 +127,7 @@ template <ieee_floating T>
 }
 
 /// tan x, x in radians: sin/cos of the reduced argument divided in double precision of T;
-/// error <= 1 ulp, measured max 0.59 ulp (docs/math.md). tan(±0) = ±0, tan(±inf) = tan(NaN) = NaN.
+/// error <= 1 ulp (measured: docs/math.md). tan(±0) = ±0, tan(±inf) = tan(NaN) = NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T tan(T x) noexcept {
     if constexpr (!std::is_same_v<T, detail::eval_t<T>>)

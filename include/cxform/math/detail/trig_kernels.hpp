@@ -66,8 +66,8 @@ struct sin_leading {
 
 /// sin(x + y) = hi + lo with |error| ~ 2^-(p+5) |sin|: x^3 is formed in double-T (Dekker
 /// squares and products) and x^3 s3 exactly, so hi = fl(x + x^3 s3) with its exact error in lo
-/// and only higher-order terms carry rounding errors (measured: the final hi + lo is within
-/// 0.51 ulp). Declarations are grouped so that Clang counts few constexpr steps.
+/// and only higher-order terms carry rounding errors (the error of hi + lo is measured in
+/// docs/math.md through sin and cos). Declarations are grouped so that Clang counts few constexpr steps.
 template <class T>
 constexpr dd<T> sin_kernel(T x, T y) noexcept {
     using K = trig_coefficients<T>;
