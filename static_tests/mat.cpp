@@ -89,4 +89,17 @@ static_assert(try_inverse(m).value() == inverse(m));  // ordinary input: the uns
 template <class T>
 concept invertible = requires(mat<T, 2, 2> x) { inverse(x); };
 static_assert(invertible<double> && invertible<float> && !invertible<int>);
+
+// zero_mat, column, outer, trace (exact: integers and dyadic rationals).
+static_assert(zero_mat<double, 2, 3>() == mat<double, 2, 3>{{{0, 0, 0}, {0, 0, 0}}});
+static_assert(zero_mat<int, 3, 3>() + identity<int, 3>() == identity<int, 3>());
+static_assert(column(m, 0) == vec3d{1, 4, 7} && column(m, 2) == vec3d{3, 6, 10});
+static_assert(column(m23, 1) == vec2d{2, 5});
+static_assert(column(m, 1) == transpose(m)[1]);  // column j of M is row j of Mᵀ
+static_assert(outer(vec2d{1.0, -2.0}, vec3d{0.5, 3.0, 4.0}) ==
+              mat<double, 2, 3>{{{0.5, 3.0, 4.0}, {-1.0, -6.0, -8.0}}});
+static_assert(vec2d{2.0, 1.0} * outer(vec2d{1.0, -2.0}, vec3d{0.5, 3.0, 4.0}) ==
+              vec3d{0.0, 0.0, 0.0});  // v * (a^T b) = (v . a) b, and (2, 1) . (1, -2) = 0
+static_assert(trace(m) == 16.0 && trace(identity<float, 4>()) == 4.0f);
+static_assert(trace(outer(v, v)) == dot(v, v));  // tr(a^T a) = |a|^2
 }  // namespace

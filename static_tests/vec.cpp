@@ -65,4 +65,11 @@ static_assert(normalize(vec2d{std::numeric_limits<double>::denorm_min(), 0.0}) =
 static_assert(within_ulps(normalize(vec2d{0x3p-1050, 0x4p-1050}), vec2d{0.6, 0.8}, 1));
 static_assert(try_normalize(vec3d{1e300, 1e300, 1e300}).has_value());
 static_assert(within_ulps(try_normalize(vec3f{3e30f, 4e30f, 0.0f}).value(), vec3f{0.6f, 0.8f, 0.0f}, 1));
+
+// unit_vec: the cardinal basis vectors; v = sum of v_i e_i, and e_i . e_j = [i == j].
+static_assert(unit_vec<double, 3>(0) == vec3d{1, 0, 0} && unit_vec<double, 3>(2) == vec3d{0, 0, 1});
+static_assert(unit_vec<float, 2>(1) == vec2f{0.0f, 1.0f});
+static_assert(dot(unit_vec<int, 4>(1), unit_vec<int, 4>(1)) == 1 &&
+              dot(unit_vec<int, 4>(1), unit_vec<int, 4>(3)) == 0);
+static_assert(unit_vec<double, 3>(0) * 2.0 + unit_vec<double, 3>(1) * -3.0 == vec3d{2.0, -3.0, 0.0});
 }  // namespace

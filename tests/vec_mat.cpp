@@ -97,3 +97,30 @@ TEST_CASE("extreme inputs: normalize, try_inverse, ulp_distance", "[vec][mat][ap
     CHECK(within_abs(opaque(std::numeric_limits<double>::infinity()),
                      std::numeric_limits<double>::infinity(), 0.0));
 }
+
+TEMPLATE_TEST_CASE("unit_vec, zero_mat, column, outer and trace on run-time values", "[vec_mat]",
+                   float, double) {
+    using T = TestType;
+    auto rng = cxform_test::make_rng(1616);
+    std::uniform_real_distribution<T> x(T(-8), T(8));
+    for (int trial = 0; trial < 500; ++trial) {
+        const vec<T, 3> a{opaque(x(rng)), opaque(x(rng)), opaque(x(rng))};
+        const vec<T, 4> b{opaque(x(rng)), opaque(x(rng)), opaque(x(rng)), opaque(x(rng))};
+        const std::size_t i = opaque(std::size_t(trial % 3));
+        // e_i picks component i, exactly.
+        CHECK(dot(a, unit_vec<T, 3>(i)) == a[i]);
+        CHECK(unit_vec<T, 3>(i) * outer(a, b) == a[i] * b);  // row i of aᵀ b
+        // Element (i, j) of the outer product is a_i b_j, exactly; its columns are b_j a.
+        const mat<T, 3, 4> o = outer(a, b);
+        for (std::size_t r = 0; r < 3; ++r)
+            for (std::size_t c = 0; c < 4; ++c) CHECK(o[r][c] == a[r] * b[c]);
+        CHECK(column(o, 2) == a * b[2]);
+        CHECK(column(o, 0) == transpose(o)[0]);
+        // zero_mat is the additive identity; trace is the sum of the diagonal, left to right.
+        CHECK(o + zero_mat<T, 3, 4>() == o);
+        const mat<T, 3, 3> sq = outer(a, a);
+        CHECK(trace(sq) == sq[0][0] + sq[1][1] + sq[2][2]);  // additions only: nothing to contract
+        CHECK(sq[1][1] == a[1] * a[1]);
+        CHECK(trace(sq + zero_mat<T, 3, 3>()) == trace(sq));
+    }
+}
