@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Generates include/cxform/math/detail/constants.hpp: the split pi/2 chains for Cody-Waite
 reduction, the bits of 2/pi for Payne-Hanek, and the hi/lo tables of the inverse-trig kernel,
-for double (53-bit) and x87 long double (64-bit). Exact rational arithmetic on 20000-bit
+for double (53-bit), x87 long double (64-bit) and IEEE binary128 long double (113-bit, AArch64 and
+RISC-V Linux). Exact rational arithmetic on 20000-bit
 approximations of pi (mpmath); every printed constant is an exact dyadic rational.
 
     python3 tools/mpfr_reference/gen_constants.py > include/cxform/math/detail/constants.hpp
@@ -91,8 +92,15 @@ def main():
     print("#if defined(__LDBL_MANT_DIG__) && __LDBL_MANT_DIG__ == 64")
     print(emit_type("long double", 64, 40, "L"))
     print("#endif")
-    # 2/pi: 16640 bits after the binary point, as big-endian 32-bit limbs.
-    nlimbs = 520
+    print()
+    print("// IEEE binary128 long double (AArch64, RISC-V Linux): 80-bit Cody-Waite chunks.")
+    print("#if defined(__LDBL_MANT_DIG__) && __LDBL_MANT_DIG__ == 113")
+    print(emit_type("long double", 113, 80, "L"))
+    print("#endif")
+    # 2/pi: 17152 bits after the binary point, as big-endian 32-bit limbs.
+    # (x87: a 256-bit window up to 2^16383; binary128: a 448-bit one, so 16383 + 448 bits and a
+    # limb of slack.)
+    nlimbs = 536
     bits = int(mpmath.floor((2 / PI) * mpmath.mpf(2) ** (32 * nlimbs)))
     limbs = [(bits >> (32 * (nlimbs - 1 - i))) & 0xffffffff for i in range(nlimbs)]
     print("\n// Bits of 2/pi after the binary point (2/pi = 0.a0a1a2... in base 2^32), big-endian.")
@@ -105,6 +113,12 @@ def main():
     ql = [(q >> (32 * (3 - i))) & 0xffffffff for i in range(4)]
     print("\n// floor(pi/2 * 2^127), big-endian 32-bit limbs.")
     print("inline constexpr std::uint32_t pio2_bits[4] = {" +
+          ", ".join(f"0x{x:08x}u" for x in ql) + "};")
+    # pi/2 * 2^191 truncated to 192 bits, for binary128's Payne-Hanek.
+    q = int(mpmath.floor(PI / 2 * mpmath.mpf(2) ** 191))
+    ql = [(q >> (32 * (5 - i))) & 0xffffffff for i in range(6)]
+    print("\n// floor(pi/2 * 2^191), big-endian 32-bit limbs (binary128's Payne-Hanek).")
+    print("inline constexpr std::uint32_t pio2_bits192[6] = {" +
           ", ".join(f"0x{x:08x}u" for x in ql) + "};")
     print("\n}  // namespace cxform::detail")
 

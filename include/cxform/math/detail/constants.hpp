@@ -56,8 +56,33 @@ template <> struct trig_constants<long double> {
 };
 #endif
 
+// IEEE binary128 long double (AArch64, RISC-V Linux): 80-bit Cody-Waite chunks.
+#if defined(__LDBL_MANT_DIG__) && __LDBL_MANT_DIG__ == 113
+template <> struct trig_constants<long double> {
+    static constexpr long double two_over_pi = 0x145f306dc9c882a53f84eafa3ea6ap-113L;
+    static constexpr long double pio2_1 = 0xc90fdaa22168c234c4c6p-79L;  // 80 bits
+    static constexpr long double pio2_1t = 0x18a2e03707344a4093822299f31d0p-193L;  // pi/2 - pio2_1.. - pio2_1
+    static constexpr long double pio2_2 = 0xc51701b839a252049c11p-160L;  // 80 bits
+    static constexpr long double pio2_2t = 0x14cf98e804177d4c76273644a2941p-276L;  // pi/2 - pio2_1.. - pio2_2
+    static constexpr long double pio2_3 = 0xa67cc74020bbea63b139p-243L;  // 80 bits
+    static constexpr long double pio2_3t = 0x1644a29410f31c6809bbdf2a3367ap-356L;  // pi/2 - pio2_1.. - pio2_3
+    static constexpr long double pio2_hi = 0x1921fb54442d18469898cc51701b8p-112L;
+    static constexpr long double pio2_lo = 0x1cd129024e088a67cc74020bbea64p-227L;
+    static constexpr long double pi_hi = 0x1921fb54442d18469898cc51701b8p-111L;
+    static constexpr long double pi_lo = 0x1cd129024e088a67cc74020bbea64p-226L;
+    static constexpr long double pio4_hi = 0x1921fb54442d18469898cc51701b8p-113L;
+    static constexpr long double pio4_lo = 0x1cd129024e088a67cc74020bbea64p-228L;
+    static constexpr long double pi_over_180_hi = 0x11df46a2529d3915c1d8becdd290cp-118L;
+    static constexpr long double pi_over_180_lo = -0x1d937fa428857f250ca38d7eab25ap-232L;
+    static constexpr long double two_pi_hi = 0x1921fb54442d18469898cc51701b8p-110L;
+    static constexpr long double two_pi_lo = 0x1cd129024e088a67cc74020bbea64p-225L;
+    static constexpr long double atan_hi[9] = {0.0L, 0x1fd5ba9aac2f6dc65912f313e7d11p-116L, 0x1f5b75f92c80dd62adb8f3debef44p-115L, 0x16f61941e4def08e715464245b9fdp-114L, 0x1dac670561bb4f68adfc88bd97875p-114L, 0x11e00babdefeb3f36b906bc2ccb88p-113L, 0x14978fa3269ee12483350fe548afbp-113L, 0x1700a7c5784633ce7965b4aa42149p-113L, 0x1921fb54442d18469898cc51701b8p-113L};
+    static constexpr long double atan_lo[9] = {0.0L, 0x1def1672afb2bb35b245d926aefbfp-232L, 0x17e5aa7fa90388b3836b7a3a767c9p-230L, -0x1dbe613de34428d5d519dc660d1aep-228L, 0x1a06dc282b0e4c39be01c59e2dcddp-230L, 0x1ba3c8c533f032959bae7a9ed2369p-227L, 0x164f71f84344f7595cf390a43332cp-227L, -0x1de16142899f759c32bfaff6f5505p-227L, 0x1cd129024e088a67cc74020bbea64p-228L};
+};
+#endif
+
 // Bits of 2/pi after the binary point (2/pi = 0.a0a1a2... in base 2^32), big-endian.
-inline constexpr std::uint32_t two_over_pi_bits[520] = {
+inline constexpr std::uint32_t two_over_pi_bits[536] = {
     0xa2f9836eu, 0x4e441529u, 0xfc2757d1u, 0xf534ddc0u, 0xdb629599u, 0x3c439041u,
     0xfe5163abu, 0xdebbc561u, 0xb7246e3au, 0x424dd2e0u, 0x06492eeau, 0x09d1921cu,
     0xfe1deb1cu, 0xb129a73eu, 0xe88235f5u, 0x2ebb4484u, 0xe99c7026u, 0xb45f7e41u,
@@ -144,10 +169,16 @@ inline constexpr std::uint32_t two_over_pi_bits[520] = {
     0xca984e63u, 0x8270237cu, 0x7e32b90fu, 0x8ef5a7e7u, 0x561408f1u, 0x212a9db5u,
     0x4d7e6f51u, 0x19a5abf9u, 0xb5d6df82u, 0x61dd9602u, 0x36169f3au, 0xc4a1a283u,
     0x6ded727au, 0x8d39a9b8u, 0x825c326bu, 0x5b2746edu, 0x34007700u, 0xd255f4fcu,
-    0x4d590180u, 0x71e0e13fu, 0x89b295f3u, 0x64a8f1aeu,
+    0x4d590180u, 0x71e0e13fu, 0x89b295f3u, 0x64a8f1aeu, 0xa74b38fcu, 0x4ceab2bbu,
+    0x47270babu, 0xc3a734bau, 0x6052dd34u, 0xf8563aebu, 0x7e8a31bbu, 0x365895b7u,
+    0x47f7a994u, 0xc3aad392u, 0x251e7f3eu, 0xd8974ebbu, 0xa94fd8aeu, 0x01e661b4u,
+    0x393d8ea5u, 0x23aa3306u,
 };
 
 // floor(pi/2 * 2^127), big-endian 32-bit limbs.
 inline constexpr std::uint32_t pio2_bits[4] = {0xc90fdaa2u, 0x2168c234u, 0xc4c6628bu, 0x80dc1cd1u};
+
+// floor(pi/2 * 2^191), big-endian 32-bit limbs (binary128's Payne-Hanek).
+inline constexpr std::uint32_t pio2_bits192[6] = {0xc90fdaa2u, 0x2168c234u, 0xc4c6628bu, 0x80dc1cd1u, 0x29024e08u, 0x8a67cc74u};
 
 }  // namespace cxform::detail
