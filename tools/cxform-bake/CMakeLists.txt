@@ -444,6 +444,18 @@ foreach(variant from_chars strtod)
     set_tests_properties(bake.unit.parse_number_${variant} PROPERTIES LABELS "cli")
 endforeach()
 
+# The OBJ reader triangulates like tinyobjloader (when its header is installed; host builds).
+find_path(CXFORM_BAKE_TINYOBJ_DIR tiny_obj_loader.h)
+if(CXFORM_BAKE_TINYOBJ_DIR AND NOT CMAKE_CROSSCOMPILING)
+    add_executable(cxform_bake_tinyobj_diff tests/unit/tinyobj_diff.cpp)
+    target_include_directories(cxform_bake_tinyobj_diff SYSTEM PRIVATE "${CXFORM_BAKE_TINYOBJ_DIR}")
+    target_link_libraries(cxform_bake_tinyobj_diff PRIVATE cxform_bake_core)
+    add_test(NAME bake.unit.same_triangles_as_tinyobjloader
+        COMMAND cxform_bake_tinyobj_diff "${inputs}/indexed.obj" "${inputs}/cube.obj"
+                "${CMAKE_CURRENT_SOURCE_DIR}/tests/consumer/project/mesh.obj")
+    set_tests_properties(bake.unit.same_triangles_as_tinyobjloader PROPERTIES LABELS "cli")
+endif()
+
 # --- build integration: cxform_bake() from a separate project ----------------------------------
 # Through the installed package (find_package) and through add_subdirectory, with the build step's
 # dependencies checked (tests/consumer/rebake.cmake). Host builds only: the step runs the tool.

@@ -248,14 +248,16 @@ void add_part(result<T, typename storage<T, Q>::type>& r, const cxform::affine<T
     auto line_of = [](const std::vector<std::uint32_t>& lines, std::size_t k) -> std::size_t {
         return k < lines.size() ? lines[k] : 0;
     };
-    std::vector<S> tp(3 * nv), tn;
+    std::vector<S> tp, tn;
+    tp.reserve(3 * nv);
     for (std::size_t k = 0; k < nv; ++k) {
         const cxform::point<T, 3> p{m.v[3 * k], m.v[3 * k + 1], m.v[3 * k + 2]};
         const auto q = cxform::transform_point(p, transform);
         check_finite(q.coords, file, line_of(m.v_line, k), "position");
         for (std::size_t i = 0; i < 3; ++i)
-            tp[3 * k + i] = store<T, Q>(q[i], axis_names[0][i], &warnings, file, line_of(m.v_line, k));
+            tp.push_back(store<T, Q>(q[i], axis_names[0][i], &warnings, file, line_of(m.v_line, k)));
     }
+    if (!cpp) std::vector<T>().swap(m.v);  // only the verify checks need the inputs again: free them
     const bool normals = r.has_normals;
     if (normals) {
         if (!(cxform::determinant(transform.linear) != T(0)))
@@ -270,6 +272,7 @@ void add_part(result<T, typename storage<T, Q>::type>& r, const cxform::affine<T
             check_finite(q.coords, file, line, "normal");
             for (std::size_t i = 0; i < 3; ++i) tn[3 * k + i] = store<T, Q>(q[i], axis_names[1][i], &warnings, file, line);
         }
+        if (!cpp) std::vector<T>().swap(m.vn);
     }
     if (r.points) {
         r.vertex_count = nv;
@@ -838,11 +841,11 @@ std::string render_cpp(const options& opt, std::string_view expression, const re
 
 template <class S>
 void append_bytes(std::string& data, const S* v, std::size_t count) {
-    const std::size_t at = data.size();
-    data.resize(at + count * sizeof(S));
     if constexpr (std::endian::native == std::endian::little) {
-        std::memcpy(data.data() + at, v, count * sizeof(S));
+        data.append(reinterpret_cast<const char*>(v), count * sizeof(S));  // no zero-fill first
     } else {
+        const std::size_t at = data.size();
+        data.resize(at + count * sizeof(S));
         for (std::size_t i = 0; i < count; ++i) {
             unsigned char b[sizeof(S)];
             std::memcpy(b, &v[i], sizeof(S));
