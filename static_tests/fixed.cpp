@@ -2,6 +2,8 @@
 // wide-accumulator products, each against raw integers worked out by hand or by independent
 // integer arithmetic (never by the code under test).
 #include <cxform/fixed.hpp>
+#include <cxform/mat.hpp>  // the dense products of fixed values (generic, exact accumulator)
+#include <cxform/vec.hpp>
 
 #include <cstdint>
 #include <limits>

@@ -1,8 +1,7 @@
 // cxform — fixed<Int, FracBits>: a saturating binary fixed-point scalar (Q15, Q31, Q16.16) with
-// CMSIS-DSP's rounding, and its wide-accumulator dot and dense matrix-vector products. The
-// structured products and apply<H>(v) of fixed values live with their generic forms in
-// structure.hpp and apply.hpp (which include this header): a scalar type sits below the matrix
-// machinery, never above it.
+// CMSIS-DSP's rounding, and its exact (wide) accumulator. A scalar type sits below the matrix
+// machinery, never above it: dot, cross and every matrix product of fixed values are the generic
+// ones (vec.hpp, mat.hpp, structure.hpp, apply.hpp), which use exact_accumulator<fixed>.
 // Distributed under the Boost Software License, Version 1.0.
 #pragma once
 
@@ -16,10 +15,8 @@
 
 #include "config.hpp"
 #include "detail/preconditions.hpp"
-#include "mat.hpp"
 #include "math/detail/fp.hpp"
 #include "scalar.hpp"
-#include "vec.hpp"
 
 CXFORM_FP_BEGIN
 
@@ -220,6 +217,18 @@ struct fixed_accumulator {
             lo += p & ((std::int64_t(1) << F) - 1);            // p mod 2^F, in [0, 2^F)
         }
     }
+    constexpr void sub(Int a, Int b) noexcept {
+        // The negation is applied to the wide product, never to an Int (−lowest() overflows).
+        if constexpr (sizeof(Int) <= 2) {
+            hi -= std::int32_t(a) * std::int32_t(b);
+        } else {
+            const std::int64_t p = std::int64_t(a) * std::int64_t(b);
+            hi -= p >> F;
+            lo -= p & ((std::int64_t(1) << F) - 1);  // lo stays exact; result() floors it
+        }
+    }
+    constexpr void add(fixed<Int, F> a, fixed<Int, F> b) noexcept { add(a.raw(), b.raw()); }
+    constexpr void sub(fixed<Int, F> a, fixed<Int, F> b) noexcept { sub(a.raw(), b.raw()); }
     [[nodiscard]] constexpr fixed<Int, F> result() const noexcept {
         if constexpr (sizeof(Int) <= 2) {
             return fixed<Int, F>::from_raw(fixed<Int, F>::saturate(hi >> F));
@@ -231,72 +240,14 @@ struct fixed_accumulator {
 
 }  // namespace detail
 
-/// Dot product of fixed-point vectors with one rounding: the exact sum of the products,
-/// truncated toward −∞ to FracBits and saturated (as arm_mat_mult_q15 computes each element).
-/// Error against the exact real dot product of the stored values: in (−1, 0] ulp when the result
-/// is in range. (More specialised than vec.hpp's generic dot, which would truncate and saturate
-/// every product and partial sum.)
-template <class Int, int F, std::size_t N>
-[[nodiscard]] constexpr fixed<Int, F> dot(const vec<fixed<Int, F>, N>& a,
-                                          const vec<fixed<Int, F>, N>& b) noexcept {
-    detail::fixed_accumulator<Int, F> acc;
-    for (std::size_t i = 0; i < N; ++i) acc.add(a.elems[i].raw(), b.elems[i].raw());
-    return acc.result();
-}
-
-/// Row vector times matrix, v' = v M, each element a wide-accumulator dot product (see dot):
-/// arm_mat_mult_q15 of the 1×R matrix v by M. Error per element in (−1, 0] ulp against the exact
-/// product of the stored values, when in range.
-template <class Int, int F, std::size_t R, matrix_like M>
-    requires(M::row_count == R && std::same_as<typename M::value_type, fixed<Int, F>>)
-[[nodiscard]] constexpr vec<fixed<Int, F>, M::col_count> operator*(const vec<fixed<Int, F>, R>& v,
-                                                                   const M& m) noexcept {
-    // A reference for a dense mat (no copy), a materialised value for other matrix types; the
-    // result is built element by element (no zero-fill first: no memcpy/memset on a Cortex-M0).
-    const auto& d = m.dense();
-    const auto column = [&](std::size_t j) {
-        detail::fixed_accumulator<Int, F> acc;
-        for (std::size_t i = 0; i < R; ++i) acc.add(v.elems[i].raw(), d.rows[i].elems[j].raw());
-        return acc.result();
-    };
-    return [&]<std::size_t... J>(std::index_sequence<J...>) {
-        return vec<fixed<Int, F>, M::col_count>{{column(J)...}};
-    }(std::make_index_sequence<M::col_count>{});
-}
-
-/// Matrix times column vector, element i = dot(row i, v) with the wide accumulator.
-template <matrix_like M, class Int, int F, std::size_t C>
-    requires(M::col_count == C && std::same_as<typename M::value_type, fixed<Int, F>>)
-[[nodiscard]] constexpr vec<fixed<Int, F>, M::row_count> operator*(
-    const M& m, const vec<fixed<Int, F>, C>& v) noexcept {
-    const auto& d = m.dense();
-    return [&]<std::size_t... I>(std::index_sequence<I...>) {
-        return vec<fixed<Int, F>, M::row_count>{{dot(d.rows[I], v)...}};
-    }(std::make_index_sequence<M::row_count>{});
-}
-
-/// Cross product with each component a − b of two products computed exactly, then truncated
-/// toward −∞ and saturated once (error in (−1, 0] ulp when in range).
+/// fixed point's exact sum of products (see exact_accumulator in scalar.hpp): dot, v * M, M * v,
+/// the structured products and cross sum the exact products, then truncate toward −∞ to
+/// FracBits and saturate once, as arm_mat_mult_q15 computes each element. Error against the
+/// exact real result of the stored values: in (−1, 0] ulp when the result is in range.
 template <class Int, int F>
-[[nodiscard]] constexpr vec<fixed<Int, F>, 3> cross(const vec<fixed<Int, F>, 3>& a,
-                                                    const vec<fixed<Int, F>, 3>& b) noexcept {
-    const auto diff = [&](std::size_t i, std::size_t j) {
-        // a_i b_j − a_j b_i, exactly: add the first product and the negated second one. The
-        // negation is applied to the 64-bit product, never to an Int (−lowest() overflows Int).
-        using P = std::conditional_t<(sizeof(Int) <= 2), std::int32_t, std::int64_t>;
-        const std::int64_t p = P(a.elems[i].raw()) * P(b.elems[j].raw());
-        const std::int64_t q = P(a.elems[j].raw()) * P(b.elems[i].raw());
-        if constexpr (sizeof(Int) <= 2) {
-            return fixed<Int, F>::from_raw(fixed<Int, F>::saturate((p - q) >> F));
-        } else {
-            constexpr std::int64_t mask = (std::int64_t(1) << F) - 1;
-            const std::int64_t hi = (p >> F) - (q >> F);
-            const std::int64_t lo = (p & mask) - (q & mask);  // in (−2^F, 2^F)
-            return fixed<Int, F>::from_raw(fixed<Int, F>::saturate(hi + (lo >> F)));
-        }
-    };
-    return {diff(1, 2), diff(2, 0), diff(0, 1)};
-}
+struct exact_accumulator<fixed<Int, F>> {
+    using type = detail::fixed_accumulator<Int, F>;
+};
 
 }  // namespace cxform
 

@@ -131,9 +131,17 @@ template <class T, std::size_t R, std::size_t C, std::size_t... I>
 [[nodiscard, gnu::always_inline]] constexpr T column_sum(const vec<T, R>& v, const mat<T, R, C>& d,
                                                          std::size_t j,
                                                          std::index_sequence<I...>) noexcept {
-    T s = mul(v.elems[0], d.rows[0].elems[j]);
-    ((s = s + mul(v.elems[I + 1], d.rows[I + 1].elems[j])), ...);
-    return s;
+    if constexpr (has_exact_accumulator<T>) {
+        // Fixed point: the exact products summed, rounded once (arm_mat_mult_q15).
+        typename exact_accumulator<T>::type acc{};
+        acc.add(v.elems[0], d.rows[0].elems[j]);
+        (acc.add(v.elems[I + 1], d.rows[I + 1].elems[j]), ...);
+        return acc.result();
+    } else {
+        T s = mul(v.elems[0], d.rows[0].elems[j]);
+        ((s = s + mul(v.elems[I + 1], d.rows[I + 1].elems[j])), ...);
+        return s;
+    }
 }
 template <class T, std::size_t R, std::size_t C, std::size_t... J>
 [[nodiscard, gnu::always_inline]] constexpr vec<T, C> row_times(const vec<T, R>& v,

@@ -73,4 +73,17 @@ template <scalar T>
     }
 }
 
+/// A scalar's exact sum of products, if it has one: `exact_accumulator<T>::type` with
+/// `add(a, b)` (+= a·b), `sub(a, b)` (−= a·b) and `result()` (the sum rounded once). dot, cross
+/// and the matrix products use it instead of rounding every product and partial sum. Fixed point
+/// specializes it (fixed.hpp: the wide accumulator of CMSIS's arm_mat_mult_q15); floating types
+/// have none. A customization point: a scalar type declares its own, the matrix machinery
+/// above it needs to know nothing of the type.
+template <class T>
+struct exact_accumulator {};
+
+/// True when T has an exact_accumulator.
+template <class T>
+concept has_exact_accumulator = requires { typename exact_accumulator<T>::type; };
+
 }  // namespace cxform

@@ -328,19 +328,19 @@ template <class T, auto KA, auto KB, class GA, class GB>
     constexpr std::size_t first = first_live_term(KA, KB, 0);
     if constexpr (first == n) {
         return T(0);
-    } else if constexpr (is_fixed_v<T>) {
-        // Fixed point: the surviving products summed exactly in the wide accumulator, shifted
-        // and saturated once, as fixed.hpp's dense products do. A skipped term adds exactly 0 to
-        // an exact sum and a structural one is multiplied as T(1), like the dense product
-        // multiplies by it, so the result is the dense one bit for bit.
-        fixed_accumulator<typename T::rep, T::frac_bits> acc;
+    } else if constexpr (has_exact_accumulator<T>) {
+        // Fixed point: the surviving products summed exactly (exact_accumulator), rounded once,
+        // as the dense products do. A skipped term adds exactly 0 to an exact sum and a
+        // structural one is multiplied as T(1), like the dense product multiplies by it, so the
+        // result is the dense one bit for bit.
+        typename exact_accumulator<T>::type acc{};
         [&]<std::size_t... I>(std::index_sequence<I...>) {
             (
                 [&] {
                     constexpr std::size_t k = first + I;
                     if constexpr (KA.k[k] != entry::zero && KB.k[k] != entry::zero)
-                        acc.add(structured_factor<T, KA.k[k], k>(ga).raw(),
-                                structured_factor<T, KB.k[k], k>(gb).raw());
+                        acc.add(structured_factor<T, KA.k[k], k>(ga),
+                                structured_factor<T, KB.k[k], k>(gb));
                 }(),
                 ...);
         }(std::make_index_sequence<n - first>{});
@@ -406,7 +406,7 @@ template <class T, std::size_t R, std::size_t C, pattern<R, C> P>
 /// Row vector times structured matrix, v' = v S (the book's convention): element j sums
 /// v[i] · S(i, j) over the rows i where S(i, j) is not structurally zero, multiplying only by the
 /// general entries. Equals v * dense(S) as stated above (same bits but for the sign of a zero;
-/// for fixed point, bit for bit: the wide accumulator of fixed.hpp).
+/// for fixed point, bit for bit: its exact_accumulator).
 template <scalar T, std::size_t R, std::size_t C, pattern<R, C> P>
 [[nodiscard]] constexpr vec<T, C> operator*(const vec<T, R>& v,
                                             const structured_mat<T, R, C, P>& s) noexcept {
@@ -418,20 +418,6 @@ template <scalar T, std::size_t R, std::size_t C, pattern<R, C> P>
 template <scalar T, std::size_t R, std::size_t C, pattern<R, C> P>
 [[nodiscard]] constexpr vec<T, R> operator*(const structured_mat<T, R, C, P>& s,
                                             const vec<T, C>& v) noexcept {
-    return detail::structured_times_vec(s, v);
-}
-
-/// v * S and S * v for fixed point: the same products, declared again only because fixed.hpp's
-/// dense fixed-point products (any matrix_like) and the generic ones above would otherwise be
-/// equally good matches; these are more specialised than both.
-template <class Int, int F, std::size_t R, std::size_t C, pattern<R, C> P>
-[[nodiscard]] constexpr vec<fixed<Int, F>, C> operator*(
-    const vec<fixed<Int, F>, R>& v, const structured_mat<fixed<Int, F>, R, C, P>& s) noexcept {
-    return detail::vec_times_structured(v, s);
-}
-template <class Int, int F, std::size_t R, std::size_t C, pattern<R, C> P>
-[[nodiscard]] constexpr vec<fixed<Int, F>, R> operator*(
-    const structured_mat<fixed<Int, F>, R, C, P>& s, const vec<fixed<Int, F>, C>& v) noexcept {
     return detail::structured_times_vec(s, v);
 }
 

@@ -136,26 +136,48 @@ template <field_scalar T, std::size_t N>
 }
 
 /// Dot product a·b, summed left to right (index 0 first) with no fused multiply-add, so the
-/// bits are the same in constant evaluation and at run time.
+/// bits are the same in constant evaluation and at run time. A scalar with an exact_accumulator
+/// (fixed point) sums the exact products and rounds once.
 template <scalar T, std::size_t N>
 [[nodiscard]] constexpr T dot(const vec<T, N>& a, const vec<T, N>& b) noexcept {
-    T s = CXFORM_MUL(a.elems[0], b.elems[0]);
-    for (std::size_t i = 1; i < N; ++i) s = s + CXFORM_MUL(a.elems[i], b.elems[i]);
-    return s;
+    if constexpr (has_exact_accumulator<T>) {
+        typename exact_accumulator<T>::type acc{};
+        for (std::size_t i = 0; i < N; ++i) acc.add(a.elems[i], b.elems[i]);
+        return acc.result();
+    } else {
+        T s = CXFORM_MUL(a.elems[0], b.elems[0]);
+        for (std::size_t i = 1; i < N; ++i) s = s + CXFORM_MUL(a.elems[i], b.elems[i]);
+        return s;
+    }
 }
+
+namespace detail {
+// a_i b_j − a_j b_i: with an exact_accumulator, the difference of the exact products rounded once.
+template <scalar T>
+[[nodiscard, gnu::always_inline]] constexpr T cross_term(const T& ai, const T& bj, const T& aj,
+                                                        const T& bi) noexcept {
+    if constexpr (has_exact_accumulator<T>) {
+        typename exact_accumulator<T>::type acc{};
+        acc.add(ai, bj);
+        acc.sub(aj, bi);
+        return acc.result();
+    } else {
+        return CXFORM_MUL(ai, bj) - CXFORM_MUL(aj, bi);
+    }
+}
+}  // namespace detail
 
 /// Cross product a × b (right-handed formula; the book's eq. for 3D vectors).
 template <scalar T>
 [[nodiscard]] constexpr vec<T, 3> cross(const vec<T, 3>& a, const vec<T, 3>& b) noexcept {
-    return {CXFORM_MUL(a[1], b[2]) - CXFORM_MUL(a[2], b[1]),
-            CXFORM_MUL(a[2], b[0]) - CXFORM_MUL(a[0], b[2]),
-            CXFORM_MUL(a[0], b[1]) - CXFORM_MUL(a[1], b[0])};
+    return {detail::cross_term(a[1], b[2], a[2], b[1]), detail::cross_term(a[2], b[0], a[0], b[2]),
+            detail::cross_term(a[0], b[1], a[1], b[0])};
 }
 
 /// 2D cross product (perp-dot): a.x b.y − a.y b.x, the z of the 3D cross of (a, 0) and (b, 0).
 template <scalar T>
 [[nodiscard]] constexpr T cross(const vec<T, 2>& a, const vec<T, 2>& b) noexcept {
-    return CXFORM_MUL(a[0], b[1]) - CXFORM_MUL(a[1], b[0]);
+    return detail::cross_term(a[0], b[1], a[1], b[0]);
 }
 
 /// |v|², exact to the rounding of dot.
