@@ -75,10 +75,24 @@ template <ieee_floating T>
 
 /// Rounds toward zero, exact; trunc(-0.5) = -0.0; infinities and NaN are returned as they are.
 template <ieee_floating T>
+    requires(std::numeric_limits<T>::digits <= 64)
 [[nodiscard]] constexpr T trunc(T x) noexcept {
     constexpr T big = detail::pow2<T>(std::numeric_limits<T>::digits - 1);
     if (!(x < big && x > -big)) return x;  // already integral, or inf/NaN
     const T t = static_cast<T>(static_cast<std::int64_t>(x));
+    return detail::exactly_equal(t, T(0)) ? copysign(T(0), x) : t;
+}
+/// binary128: below 2^63 through int64 as above; from 2^63 to 2^112 by adding and subtracting
+/// 2^112 (where the spacing is 1, so the sum rounds to an integer), one down if it rounded up.
+template <ieee_floating T>
+    requires(std::numeric_limits<T>::digits > 64)
+[[nodiscard]] constexpr T trunc(T x) noexcept {
+    constexpr T big = detail::pow2<T>(std::numeric_limits<T>::digits - 1);
+    if (!(x < big && x > -big)) return x;  // already integral, or inf/NaN
+    const T ax = x < T(0) ? -x : x;
+    T t = ax < T(0x1p63L) ? static_cast<T>(static_cast<std::int64_t>(ax)) : (ax + big) - big;
+    if (t > ax) t = t - T(1);
+    if (x < T(0)) t = -t;
     return detail::exactly_equal(t, T(0)) ? copysign(T(0), x) : t;
 }
 

@@ -1,4 +1,5 @@
-// cxform — constexpr atan, atan2, asin, acos (float, double, long double), results in radians.
+// cxform — constexpr atan, atan2, asin, acos (float, double, x87 and binary128 long double),
+// results in radians.
 // Distributed under the Boost Software License, Version 1.0.
 #pragma once
 
@@ -24,11 +25,16 @@ struct atan_coefficients {
     static constexpr T a3 = T(-1) / T(3), a5 = T(1) / T(5), a7 = T(-1) / T(7),
                        a9 = T(1) / T(9), a11 = T(-1) / T(11), a13 = T(1) / T(13),
                        a15 = T(-1) / T(15), a17 = T(1) / T(17);
+    // binary128 only.
+    static constexpr T a19 = T(-1) / T(19), a21 = T(1) / T(21), a23 = T(-1) / T(23),
+                       a25 = T(1) / T(25), a27 = T(-1) / T(27), a29 = T(1) / T(29),
+                       a31 = T(-1) / T(31);
 };
 
 /// atan(v) for v = v.hi + v.lo in [0, 1 + 2^-50], as hi + lo with error ~2^-(p+10) relative.
 /// atan v = atan c + atan t, c = k/8 nearest v, t = (v - c)/(1 + v c) in double-T, |t| <= 1/16;
-/// atan t by its Taylor series to t^15 (double) / t^17 (long double): truncation < 2^-(p+12).
+/// atan t by its Taylor series to t^15 (double) / t^17 (x87 long double) / t^31 (binary128):
+/// truncation < 2^-(p+12).
 template <class T>
 constexpr dd<T> atan_core(dd<T> v) noexcept {
     using C = trig_constants<T>;
@@ -48,11 +54,18 @@ constexpr dd<T> atan_core(dd<T> v) noexcept {
         p = CXFORM_MUL(CXFORM_MUL(t.hi, z),
                        K::a3 + CXFORM_MUL(z, K::a5 + CXFORM_MUL(z, K::a7 + CXFORM_MUL(z, K::a9 +
                            CXFORM_MUL(z, K::a11 + CXFORM_MUL(z, K::a13 + CXFORM_MUL(z, K::a15)))))));
-    } else {
+    } else if constexpr (digits<T> <= 64) {
         p = CXFORM_MUL(CXFORM_MUL(t.hi, z),
                        K::a3 + CXFORM_MUL(z, K::a5 + CXFORM_MUL(z, K::a7 + CXFORM_MUL(z, K::a9 +
                            CXFORM_MUL(z, K::a11 + CXFORM_MUL(z, K::a13 + CXFORM_MUL(z, K::a15 +
                            CXFORM_MUL(z, K::a17))))))));
+    } else {
+        p = CXFORM_MUL(CXFORM_MUL(t.hi, z),
+                       K::a3 + CXFORM_MUL(z, K::a5 + CXFORM_MUL(z, K::a7 + CXFORM_MUL(z, K::a9 +
+                           CXFORM_MUL(z, K::a11 + CXFORM_MUL(z, K::a13 + CXFORM_MUL(z, K::a15 +
+                           CXFORM_MUL(z, K::a17 + CXFORM_MUL(z, K::a19 + CXFORM_MUL(z, K::a21 +
+                           CXFORM_MUL(z, K::a23 + CXFORM_MUL(z, K::a25 + CXFORM_MUL(z, K::a27 +
+                           CXFORM_MUL(z, K::a29 + CXFORM_MUL(z, K::a31)))))))))))))));
     }
     const dd<T> s = two_sum(C::atan_hi[k], t.hi);
     return fast_two_sum(s.hi, s.lo + (C::atan_lo[k] + (t.lo + p)));
@@ -88,7 +101,7 @@ constexpr dd<T> sqrt_one_minus_square(T x) noexcept {
 }
 
 template <class T>
-inline constexpr T atan_tiny = digits<T> == 53 ? T(0x1p-27) : T(0x1p-33L);
+inline constexpr T atan_tiny = digits<T> == 53 ? T(0x1p-27) : digits<T> == 64 ? T(0x1p-33L) : T(0x1p-58L);
 
 template <class T>
 constexpr T atan_impl(T x) noexcept {

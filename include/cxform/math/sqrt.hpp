@@ -1,4 +1,5 @@
-// cxform — constexpr, correctly rounded square root (float, double, long double).
+// cxform — constexpr, correctly rounded square root (float, double, x87 and binary128 long
+// double).
 // Distributed under the Boost Software License, Version 1.0.
 #pragma once
 
@@ -15,38 +16,46 @@ CXFORM_FP_BEGIN
 namespace cxform {
 
 namespace detail {
-// The integer word of the midpoint test: 64 bits for p <= 58 (float, double), else 128.
-#if defined(__SIZEOF_INT128__)
+// The integer word of the midpoint test: 64 bits for p <= 58 (float, double), else 128: the
+// compiler's unsigned __int128 for x87 long double where it exists, otherwise (and always for
+// binary128, so that the one limb path is the one CI runs) detail::u128, two 64-bit limbs.
+#if defined(__SIZEOF_INT128__) && !defined(CXFORM_DETAIL_SQRT_LIMBS)
 __extension__ typedef unsigned __int128 uint128;
 template <int p>
-using sqrt_word = std::conditional_t<(p + 6 <= 64), std::uint64_t, uint128>;
+using sqrt_word = std::conditional_t<(p + 6 <= 64), std::uint64_t,
+                                     std::conditional_t<(p <= 64), uint128, u128>>;
 #else
 template <int p>
-using sqrt_word = std::uint64_t;  // targets without __int128 (32-bit): binary64 at most
+using sqrt_word = std::conditional_t<(p + 6 <= 64), std::uint64_t, u128>;
 #endif
+
+// Newton for sqrt(m), m in [1, 4), to within one ulp. Chord of sqrt on [1, 2] and on [2, 4]:
+// relative error below 1.5 %, so three Newton steps give 2^-50, four 2^-100 and five 2^-200
+// (quadratic convergence), before rounding.
+#define CXFORM_DETAIL_SQRT_NEWTON(T, p, m, r)                                                   \
+    T r = m < T(2) ? T(0.41421356237309504880L) * m + T(0.58578643762690495120L)               \
+                   : T(0.29289321881345247560L) * m + T(0.82842712474619009760L);              \
+    r = T(0.5) * (r + m / r);                                                                   \
+    r = T(0.5) * (r + m / r);                                                                   \
+    r = T(0.5) * (r + m / r);                                                                   \
+    if constexpr (p > 53) r = T(0.5) * (r + m / r);                                             \
+    r = T(0.5) * (r + m / r)
 
 // sqrt(m) for m in [1, 4), correctly rounded: Newton in T to within one ulp, then an exact
 // integer test of the two neighbouring midpoints. With r = R u (u = 2^(1-p)), m = M u:
 // m > (r + u/2)^2  <=>  M 2^(p+1) > (2R + 1)^2. Both sides are near 2^(2p+2) but their difference
-// is below 2^(p+5), so arithmetic modulo 2^128 gives it exactly (p <= 64).
+// is below 2^(p+5), so arithmetic modulo 2^64 (p <= 58) or 2^128 (p <= 122) gives it exactly.
 template <class T>
+    requires(!std::is_same_v<sqrt_word<digits<T>>, u128>)
 constexpr T sqrt_unit(T m) noexcept {
     constexpr int p = digits<T>;
     constexpr T one_over_u = pow2<T>(p - 1);
-    // Chord of sqrt on [1, 2] and on [2, 4]: relative error below 1.5 %, so three Newton steps
-    // give 2^-50 and four give 2^-100 (quadratic convergence), before rounding.
-    T r = m < T(2) ? T(0.41421356237309504880L) * m + T(0.58578643762690495120L)
-                   : T(0.29289321881345247560L) * m + T(0.82842712474619009760L);
-    r = T(0.5) * (r + m / r);
-    r = T(0.5) * (r + m / r);
-    r = T(0.5) * (r + m / r);
-    if constexpr (p > 53) r = T(0.5) * (r + m / r);
-    r = T(0.5) * (r + m / r);
+    CXFORM_DETAIL_SQRT_NEWTON(T, p, m, r);
     // M 2^(p+1) = m 2^(2p), built from a 64-bit integer in both halves of [1, 4); the sign of
     // a difference known to be small is the top bit of its modular value. The difference is
     // below 2^(p+5): 64-bit arithmetic suffices for double, long double needs 128 bits.
     using U = sqrt_word<p>;
-    static_assert(p + 6 <= 8 * static_cast<int>(sizeof(U)), "cxform::sqrt: no 128-bit integers here");
+    static_assert(p + 6 <= 8 * static_cast<int>(sizeof(U)), "cxform::sqrt: word too narrow");
     constexpr U top = U(1) << (8 * sizeof(U) - 1);
     auto R = static_cast<U>(r * one_over_u);  // up to 2^p: r may round to 2
     const U M2 = m < T(2)
@@ -60,6 +69,30 @@ constexpr T sqrt_unit(T m) noexcept {
     }
     return static_cast<T>(R) / one_over_u;
 }
+
+// The same test in two 64-bit limbs (binary128; x87 long double without __int128, e.g. 32-bit
+// x86): M and R have up to 113 bits, built from and returned to T in exact 64-bit halves.
+template <class T>
+    requires std::is_same_v<sqrt_word<digits<T>>, u128>
+constexpr T sqrt_unit(T m) noexcept {
+    constexpr int p = digits<T>;
+    static_assert(p + 6 <= 128, "cxform::sqrt: word too narrow");
+    constexpr T one_over_u = pow2<T>(p - 1);
+    CXFORM_DETAIL_SQRT_NEWTON(T, p, m, r);
+    constexpr u128 one{0, 1};
+    u128 R = to_u128(r * one_over_u);  // up to 2^p: r may round to 2
+    const u128 M2 = m < T(2) ? shl(to_u128(m * one_over_u), p + 1)
+                             : shl(to_u128(m * (one_over_u / 2)), p + 2),
+               up = shl(R, 1) + one, dn = shl(R, 1) - one;
+    const u128 up2 = up * up, dn2 = dn * dn;
+    if (((M2 - up2).hi >> 63) == 0 && !(M2 == up2)) {
+        R = R + one;
+    } else if (((M2 - dn2).hi >> 63) != 0) {
+        R = R - one;
+    }
+    return from_u128<T>(R) / one_over_u;
+}
+#undef CXFORM_DETAIL_SQRT_NEWTON
 }  // namespace detail
 
 /// Square root of x, correctly rounded (round to nearest: at most 0.5 ulp, proved by an exact

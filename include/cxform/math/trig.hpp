@@ -1,5 +1,5 @@
 // cxform — constexpr sin, cos, tan, sincos of an argument in radians (float, double,
-// long double). Same code, same bits at compile time and at run time; no <cmath>.
+// x87 and binary128 long double). Same code, same bits at compile time and at run time; no <cmath>.
 // Distributed under the Boost Software License, Version 1.0.
 #pragma once
 
@@ -27,7 +27,7 @@ namespace detail {
 
 // Below this |x|, sin x rounds to x and cos x to 1 (x^2/6 < 2^-(p+1)).
 template <class T>
-inline constexpr T trig_tiny = digits<T> == 53 ? T(0x1p-27) : T(0x1p-33L);
+inline constexpr T trig_tiny = digits<T> == 53 ? T(0x1p-27) : digits<T> == 64 ? T(0x1p-33L) : T(0x1p-58L);
 
 /// sin (or cos, when `cosine`) of the reduced argument q pi/2 + hi + lo, as hi + lo.
 template <class T>

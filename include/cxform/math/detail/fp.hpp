@@ -1,6 +1,7 @@
 // cxform — internals of the constexpr math: contraction-proof products, error-free
-// transformations (two_sum, two_prod), and exponent tools that work in constant evaluation for
-// float, double and x87 long double (which Clang cannot std::bit_cast at compile time).
+// transformations (two_sum, two_prod), exponent tools that work in constant evaluation for
+// float, double, x87 and binary128 long double (Clang cannot std::bit_cast x87 values at compile
+// time), and a 128-bit word made of two 64-bit limbs for targets without __int128.
 // Distributed under the Boost Software License, Version 1.0.
 #pragma once
 
@@ -25,7 +26,7 @@ struct dd {
     T lo;
 };
 
-/// Precision of T in bits (24, 53, 64).
+/// Precision of T in bits (24, 53, 64, 113).
 template <class T>
 inline constexpr int digits = std::numeric_limits<T>::digits;
 
@@ -35,13 +36,14 @@ inline constexpr bool is_binary64 =
     digits<T> == 53 && std::numeric_limits<T>::max_exponent == 1024;
 
 /// The type the math is evaluated in: float in double (rounded once at the end), any binary64
-/// type as double, x87 long double as itself.
+/// type as double, x87 and IEEE binary128 long double as themselves.
 template <class T>
 struct eval_type {
     static_assert(CXFORM_LONG_DOUBLE_MATH || digits<T> != 113,
                   "cxform math: long double is IEEE binary128 on this target (AArch64, RISC-V "
-                  "Linux) and its trig, inverse trig and sqrt are not implemented yet "
-                  "(CXFORM_LONG_DOUBLE_MATH is 0): use double");
+                  "Linux) and CXFORM_LONG_DOUBLE_MATH is 0: use double");
+    static_assert(digits<T> == 24 || digits<T> == 53 || digits<T> == 64 || digits<T> == 113,
+                  "cxform math: unsupported floating-point format");
     using type = std::conditional_t<std::is_same_v<T, float> || is_binary64<T>, double, T>;
 };
 template <class T>
@@ -166,8 +168,10 @@ template <class T>
         }
         int e = 0;
         if (x < T(1)) {
-            x = x * T(0x1p64L);  // subnormals: the loop below then reaches them
-            e = -64;
+            // Subnormals: the loop below then reaches them (binary128's go 49 binades lower).
+            constexpr int up = digits<T> > 64 ? 128 : 64;
+            x = x * pow2<T>(up);
+            e = -up;
             for (int s = 8192; s >= 1; s /= 2)
                 if (x * pow2<T>(s) < T(1)) {
                     x = x * pow2<T>(s);
@@ -185,15 +189,73 @@ template <class T>
     }
 }
 
-/// x = m * 2^e with m an integer < 2^digits<T> (exact), for finite x > 0.
+/// An unsigned 128-bit integer as two 64-bit limbs, arithmetic modulo 2^128: the wide word of
+/// sqrt's midpoint test and of binary128 mantissas, on every target (no __int128 needed).
+struct u128 {
+    std::uint64_t hi;
+    std::uint64_t lo;
+};
+[[nodiscard]] constexpr u128 operator+(u128 a, u128 b) noexcept {
+    const std::uint64_t lo = a.lo + b.lo;
+    return {a.hi + b.hi + (lo < a.lo ? 1u : 0u), lo};
+}
+[[nodiscard]] constexpr u128 operator-(u128 a, u128 b) noexcept {
+    return {a.hi - b.hi - (a.lo < b.lo ? 1u : 0u), a.lo - b.lo};
+}
+/// The full product of two 64-bit integers.
+[[nodiscard]] constexpr u128 mul_wide(std::uint64_t a, std::uint64_t b) noexcept {
+    const std::uint64_t a0 = a & 0xffffffffu, a1 = a >> 32, b0 = b & 0xffffffffu, b1 = b >> 32;
+    const std::uint64_t p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
+    const std::uint64_t mid = (p00 >> 32) + (p01 & 0xffffffffu) + (p10 & 0xffffffffu);
+    return {p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32), (mid << 32) | (p00 & 0xffffffffu)};
+}
+/// a * b modulo 2^128.
+[[nodiscard]] constexpr u128 operator*(u128 a, u128 b) noexcept {
+    const u128 p = mul_wide(a.lo, b.lo);
+    return {p.hi + a.hi * b.lo + a.lo * b.hi, p.lo};
+}
+/// a * 2^s modulo 2^128, 0 <= s < 128.
+[[nodiscard]] constexpr u128 shl(u128 a, int s) noexcept {
+    if (s == 0) return a;
+    if (s >= 64) return {a.lo << (s - 64), 0};
+    return {(a.hi << s) | (a.lo >> (64 - s)), a.lo << s};
+}
+[[nodiscard]] constexpr bool operator==(u128 a, u128 b) noexcept { return a.hi == b.hi && a.lo == b.lo; }
+/// a mod n for a small n (n^2 < 2^64).
+[[nodiscard]] constexpr std::uint64_t operator%(u128 a, std::uint64_t n) noexcept {
+    const std::uint64_t two64 = (~std::uint64_t(0) % n + 1) % n;  // 2^64 mod n
+    return ((a.hi % n) * two64 + a.lo % n) % n;
+}
+/// The integer-valued v in [0, 2^128) of a T with at least 64 bits of precision as a u128, and
+/// back (exact: each 64-bit half is an integer T represents).
+template <class T>
+[[nodiscard]] constexpr u128 to_u128(T v) noexcept {
+    const auto hi = static_cast<std::uint64_t>(v * T(0x1p-64L));  // floor: v >= 0
+    return {hi, static_cast<std::uint64_t>(v - static_cast<T>(hi) * T(0x1p64L))};
+}
+template <class T>
+[[nodiscard]] constexpr T from_u128(u128 a) noexcept {
+    return static_cast<T>(a.hi) * T(0x1p64L) + static_cast<T>(a.lo);
+}
+
+/// x = m * 2^e with m an integer < 2^digits<T> (exact), for finite x > 0; m is a u128 for
+/// binary128 (a type that offers `m % n` for small n, as std::uint64_t does).
+template <class M = std::uint64_t>
 struct int_decomposition {
-    std::uint64_t m;
+    M m;
     int e;
 };
 template <class T>
-[[nodiscard]] constexpr int_decomposition decompose(T x) noexcept {
+    requires(digits<T> <= 64)
+[[nodiscard]] constexpr int_decomposition<> decompose(T x) noexcept {
     const int ex = exponent_of(x) - (digits<T> - 1);
     return {static_cast<std::uint64_t>(scale_by_pow2(x, -ex)), ex};
+}
+template <class T>
+    requires(digits<T> > 64)
+[[nodiscard]] constexpr int_decomposition<u128> decompose(T x) noexcept {
+    const int ex = exponent_of(x) - (digits<T> - 1);
+    return {to_u128(scale_by_pow2(x, -ex)), ex};
 }
 
 }  // namespace cxform::detail

@@ -36,7 +36,8 @@
 #else
 #  define CXFORM_DETAIL_IF_LONG_DOUBLE_BITS(...)
 #endif
-#if defined(__LDBL_MANT_DIG__) && (__LDBL_MANT_DIG__ == 53 || __LDBL_MANT_DIG__ == 64) &&      \
+#if defined(__LDBL_MANT_DIG__) &&                                                              \
+    (__LDBL_MANT_DIG__ == 53 || __LDBL_MANT_DIG__ == 64 || __LDBL_MANT_DIG__ == 113) &&         \
     CXFORM_LONG_DOUBLE_MATH
 #  define CXFORM_DETAIL_IF_LONG_DOUBLE_MATH(...) __VA_ARGS__
 #else

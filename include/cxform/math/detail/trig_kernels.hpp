@@ -19,7 +19,8 @@ constexpr T inv_factorial(int n, bool negative) noexcept {
 }
 
 /// Taylor coefficients (truncation error below 2^-(p+10) relative on |x| <= pi/4:
-/// x^19/19! for double, x^23/23! for long double).
+/// x^19/19! for double, x^23/23! for x87 long double, x^33/33! (2^-134) and x^32/32!
+/// (2^-129) for binary128). n! is exact in T for every n used with T.
 template <class T>
 struct trig_coefficients {
     static constexpr T s3 = inv_factorial<T>(3, true), s5 = inv_factorial<T>(5, false),
@@ -32,6 +33,12 @@ struct trig_coefficients {
                        c12 = inv_factorial<T>(12, false), c14 = inv_factorial<T>(14, true),
                        c16 = inv_factorial<T>(16, false), c18 = inv_factorial<T>(18, true),
                        c20 = inv_factorial<T>(20, false), c22 = inv_factorial<T>(22, true);
+    // binary128 only.
+    static constexpr T s23 = inv_factorial<T>(23, true), s25 = inv_factorial<T>(25, false),
+                       s27 = inv_factorial<T>(27, true), s29 = inv_factorial<T>(29, false),
+                       s31 = inv_factorial<T>(31, true);
+    static constexpr T c24 = inv_factorial<T>(24, false), c26 = inv_factorial<T>(26, true),
+                       c28 = inv_factorial<T>(28, false), c30 = inv_factorial<T>(30, true);
 };
 
 // Horner tails, z = x^2: sin(x) = x + x^3 (s3 + z SIN_TAIL), cos(x) = 1 - z/2 + z^2 COS_TAIL.
@@ -42,6 +49,12 @@ struct trig_coefficients {
     (K::s5 + CXFORM_MUL(z, K::s7 + CXFORM_MUL(z, K::s9 + CXFORM_MUL(z, K::s11 +                \
         CXFORM_MUL(z, K::s13 + CXFORM_MUL(z, K::s15 + CXFORM_MUL(z, K::s17 +                   \
         CXFORM_MUL(z, K::s19 + CXFORM_MUL(z, K::s21)))))))))
+#define CXFORM_SIN_TAIL_113(K, z)                                                              \
+    (K::s5 + CXFORM_MUL(z, K::s7 + CXFORM_MUL(z, K::s9 + CXFORM_MUL(z, K::s11 +                \
+        CXFORM_MUL(z, K::s13 + CXFORM_MUL(z, K::s15 + CXFORM_MUL(z, K::s17 +                   \
+        CXFORM_MUL(z, K::s19 + CXFORM_MUL(z, K::s21 + CXFORM_MUL(z, K::s23 +                   \
+        CXFORM_MUL(z, K::s25 + CXFORM_MUL(z, K::s27 + CXFORM_MUL(z, K::s29 +                   \
+        CXFORM_MUL(z, K::s31))))))))))))))
 #define CXFORM_COS_TAIL_53(K, z)                                                               \
     (K::c4 + CXFORM_MUL(z, K::c6 + CXFORM_MUL(z, K::c8 + CXFORM_MUL(z, K::c10 +                \
         CXFORM_MUL(z, K::c12 + CXFORM_MUL(z, K::c14 + CXFORM_MUL(z, K::c16 +                   \
@@ -50,6 +63,12 @@ struct trig_coefficients {
     (K::c4 + CXFORM_MUL(z, K::c6 + CXFORM_MUL(z, K::c8 + CXFORM_MUL(z, K::c10 +                \
         CXFORM_MUL(z, K::c12 + CXFORM_MUL(z, K::c14 + CXFORM_MUL(z, K::c16 +                   \
         CXFORM_MUL(z, K::c18 + CXFORM_MUL(z, K::c20 + CXFORM_MUL(z, K::c22))))))))))
+#define CXFORM_COS_TAIL_113(K, z)                                                              \
+    (K::c4 + CXFORM_MUL(z, K::c6 + CXFORM_MUL(z, K::c8 + CXFORM_MUL(z, K::c10 +                \
+        CXFORM_MUL(z, K::c12 + CXFORM_MUL(z, K::c14 + CXFORM_MUL(z, K::c16 +                   \
+        CXFORM_MUL(z, K::c18 + CXFORM_MUL(z, K::c20 + CXFORM_MUL(z, K::c22 +                   \
+        CXFORM_MUL(z, K::c24 + CXFORM_MUL(z, K::c26 + CXFORM_MUL(z, K::c28 +                   \
+        CXFORM_MUL(z, K::c30))))))))))))))
 
 /// -1/6 = s3 + s3_lo (s3_lo exact to 2^-2p), and s3 split in halves for exact products.
 template <class T>
@@ -81,7 +100,8 @@ constexpr dd<T> sin_kernel(T x, T y) noexcept {
                   CXFORM_MUL(zlo, xl)) + CXFORM_MUL(zl, x),
             tv = CXFORM_MUL(L::splitter, v), p = CXFORM_MUL(v, L::s3);
     const T vh = tv - (tv - v), tail = digits<T> <= 53 ? CXFORM_SIN_TAIL_53(K, z)
-                                                       : CXFORM_SIN_TAIL_64(K, z);
+                                     : digits<T> <= 64 ? CXFORM_SIN_TAIL_64(K, z)
+                                                       : CXFORM_SIN_TAIL_113(K, z);
     const T vlo = v - vh, s = x + p;
     const T pl = (((CXFORM_MUL(vh, L::s3_h) - p) + CXFORM_MUL(vh, L::s3_l)) +
                   CXFORM_MUL(vlo, L::s3_h)) + CXFORM_MUL(vlo, L::s3_l);
@@ -98,7 +118,9 @@ constexpr dd<T> cos_kernel(T x, T y) noexcept {
     const T t = CXFORM_MUL(splitter, x), z = CXFORM_MUL(x, x);
     const T xh = t - (t - x), hz = T(0.5) * z;
     const T xl = x - xh, w = T(1) - hz,
-            tail = digits<T> <= 53 ? CXFORM_COS_TAIL_53(K, z) : CXFORM_COS_TAIL_64(K, z);
+            tail = digits<T> <= 53 ? CXFORM_COS_TAIL_53(K, z)
+                 : digits<T> <= 64 ? CXFORM_COS_TAIL_64(K, z)
+                                   : CXFORM_COS_TAIL_113(K, z);
     const T zl = ((CXFORM_MUL(xh, xh) - z) + CXFORM_MUL(T(2) * xh, xl)) + CXFORM_MUL(xl, xl);
     return {w, (((T(1) - w) - hz) - T(0.5) * zl) +
                    (CXFORM_MUL(CXFORM_MUL(z, z), tail) - CXFORM_MUL(x, y))};
@@ -108,6 +130,8 @@ constexpr dd<T> cos_kernel(T x, T y) noexcept {
 #undef CXFORM_SIN_TAIL_64
 #undef CXFORM_COS_TAIL_53
 #undef CXFORM_COS_TAIL_64
+#undef CXFORM_SIN_TAIL_113
+#undef CXFORM_COS_TAIL_113
 
 }  // namespace cxform::detail
 
