@@ -43,21 +43,21 @@ constexpr bool exact_angles() {
 }
 static_assert(exact_angles<float>());
 static_assert(exact_angles<double>());
-#if CXFORM_LONG_DOUBLE_MATH  // not yet on IEEE binary128 long double
+#if CXFORM_LONG_DOUBLE_MATH
 static_assert(exact_angles<long double>());
 #endif
 
 static_assert(cos(90_deg) == 0.0 && sin(180_deg) == 0.0 && sin(-90_deg) == -1.0);
 static_assert(sin(30_deg) == 0.5 && cos(60_deg) == 0.5);
 static_assert(sin(30_degf) == 0.5f && cos(60_degf) == 0.5f);
-#if CXFORM_LONG_DOUBLE_MATH  // not yet on IEEE binary128 long double
+#if CXFORM_LONG_DOUBLE_MATH
 static_assert(sin(30_degl) == 0.5L);
 #endif
 static_assert(cos(0.25_turn) == 0.0 && sin(0.5_turn) == 0.0 && sin(-0.25_turn) == -1.0);
 static_assert(tan(45_deg) == 1.0 && tan(-45_deg) == -1.0 && tan(180_deg) == 0.0);
 static_assert(tan(135_deg) == -1.0 && tan(225_deg) == 1.0 && tan(0.125_turnf) == 1.0f);
 static_assert(is_nan(tan(90_deg)) && is_nan(tan(-0.25_turn)));
-#if CXFORM_LONG_DOUBLE_MATH  // not yet on IEEE binary128 long double
+#if CXFORM_LONG_DOUBLE_MATH
 static_assert(tan(-180_degl) == 0.0L);
 #endif
 static_assert(within_ulps(tan(30_deg), 0x1.279a74590331cp-1, 1));  // 1/sqrt(3), MPFR-rounded

@@ -24,7 +24,7 @@ constexpr int first_failure(const ref<T> (&table)[N]) {
 static_assert(sizeof(double_points) / sizeof(double_points[0]) > 200);
 static_assert(first_failure(double_points) == -1);
 static_assert(first_failure(float_points) == -1);
-#if CXFORM_LONG_DOUBLE_MATH  // not yet on IEEE binary128 long double
+#if CXFORM_LONG_DOUBLE_MATH
 static_assert(first_failure(long_double_points) == -1);
 #endif
 

@@ -60,7 +60,7 @@ constexpr bool special_values() {
 }
 static_assert(special_values<float>());
 static_assert(special_values<double>());
-#if CXFORM_LONG_DOUBLE_MATH  // not yet on IEEE binary128 long double
+#if CXFORM_LONG_DOUBLE_MATH
 static_assert(special_values<long double>());
 #endif
 
@@ -85,7 +85,7 @@ constexpr bool symmetries() {
 }
 static_assert(symmetries<float>());
 static_assert(symmetries<double>());
-#if CXFORM_LONG_DOUBLE_MATH  // not yet on IEEE binary128 long double
+#if CXFORM_LONG_DOUBLE_MATH
 static_assert(symmetries<long double>());
 #endif
 
@@ -105,7 +105,7 @@ constexpr bool identities() {
 }
 static_assert(identities<float>());
 static_assert(identities<double>());
-#if CXFORM_LONG_DOUBLE_MATH  // not yet on IEEE binary128 long double
+#if CXFORM_LONG_DOUBLE_MATH
 static_assert(identities<long double>());
 #endif
 

@@ -60,7 +60,7 @@ static_assert(rotation_z(90_deg) * rotation_z(90_deg) == rotation_z(180_deg));
 static_assert(within_abs(rotation(25_deg) * rotation(-25_deg), identity<double, 2>(), 4e-16));
 static_assert(within_abs(rotation(25_deg) * rotation(35_deg), rotation(60_deg), 4e-16));
 static_assert(is_rotation(rotation_y(degrees(77.0f))));
-#if CXFORM_LONG_DOUBLE_MATH  // not yet on IEEE binary128 long double
+#if CXFORM_LONG_DOUBLE_MATH
 static_assert(is_rotation(rotation(vec<long double, 3>{0, 0.6L, 0.8L}, degrees(1.0L))));
 #endif
 // The axis is fixed; the angle between v and v' about the axis is θ.
@@ -102,7 +102,7 @@ constexpr bool rotation_properties() {
 }
 static_assert(rotation_properties<float>());
 static_assert(rotation_properties<double>());
-#if CXFORM_LONG_DOUBLE_MATH  // not yet on IEEE binary128 long double
+#if CXFORM_LONG_DOUBLE_MATH
 static_assert(rotation_properties<long double>());
 #endif
 }  // namespace

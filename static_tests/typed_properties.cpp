@@ -136,7 +136,7 @@ struct suite<T, 3> {
 #if CXFORM_LONG_DOUBLE_MATH
 constexpr auto types = hana::tuple_t<float, double, long double>;
 constexpr std::size_t type_count = 3;
-#else  // not yet on IEEE binary128 long double
+#else
 constexpr auto types = hana::tuple_t<float, double>;
 constexpr std::size_t type_count = 2;
 #endif

@@ -38,7 +38,8 @@ constexpr auto long_double_ct = all_at_compile_time(long_double_points);
 template <class T>
 bool same_bits(T a, T b) {
     if (a != a && b != b) return true;
-    return std::memcmp(&a, &b, sizeof(T) > 8 ? 10 : sizeof(T)) == 0;
+    // x87 long double: 10 value bytes (the rest is padding); binary128: all 16.
+    return std::memcmp(&a, &b, std::numeric_limits<T>::digits == 64 ? 10 : sizeof(T)) == 0;
 }
 
 template <class T, std::size_t N, class CT>

@@ -51,7 +51,7 @@ TEST_CASE("S(n, k) over random axes and factors against the long-double closed f
     check_scale_family<double, 2>(rng, 2000);
     check_scale_family<float, 3>(rng, 3000);
     check_scale_family<float, 2>(rng, 2000);
-#if CXFORM_LONG_DOUBLE_MATH  // not yet on IEEE binary128 long double
+#if CXFORM_LONG_DOUBLE_MATH
     check_scale_family<long double, 3>(rng, 500);
 #endif
 }

@@ -11,10 +11,11 @@
 #define CXFORM_VERSION_PATCH 0
 
 /// 1 where cxform's scalar math (trig, inverse trig, sqrt, angles and the rotations built on them)
-/// supports long double: binary64 long double (Arm, MSVC) and x87 extended precision (x86). 0
-/// where long double is IEEE binary128 (AArch64 and RISC-V Linux): not implemented yet, a call
-/// stops with a static_assert that says so. float and double are supported everywhere.
-#if defined(__LDBL_MANT_DIG__) && __LDBL_MANT_DIG__ == 113
+/// supports long double: binary64 long double (Arm, MSVC), x87 extended precision (x86) and IEEE
+/// binary128 (AArch64 and RISC-V Linux). 0 for other formats (PowerPC's double-double): a call
+/// stops with a static_assert. float and double are supported everywhere.
+#if defined(__LDBL_MANT_DIG__) && __LDBL_MANT_DIG__ != 53 && __LDBL_MANT_DIG__ != 64 &&         \
+    __LDBL_MANT_DIG__ != 113
 #  define CXFORM_LONG_DOUBLE_MATH 0
 #else
 #  define CXFORM_LONG_DOUBLE_MATH 1

@@ -41,9 +41,16 @@ inline constexpr ref<float> float_points[] = {
 #define CXFORM_REF_F(f, x, y, r) {ref_fn::f, x, y, r},
 #include "math_reference.inc"
 };
+// x87 (and binary64) long double: math_reference.inc's rows; IEEE binary128 (AArch64, RISC-V
+// Linux): math_reference_ld128.inc, rounded to 113 bits (tools/mpfr_reference/gen_ld128.cpp).
 inline constexpr ref<long double> long_double_points[] = {
+#if defined(__LDBL_MANT_DIG__) && __LDBL_MANT_DIG__ == 113
+#define CXFORM_REF_Q(f, x, y, r) {ref_fn::f, x, y, r},
+#include "math_reference_ld128.inc"
+#else
 #define CXFORM_REF_L(f, x, y, r) {ref_fn::f, x, y, r},
 #include "math_reference.inc"
+#endif
 };
 
 }  // namespace cxform_reference

@@ -91,7 +91,7 @@ int main() {
 #if CXFORM_LONG_DOUBLE_MATH
     bad += compare("long double", long_double_table);
 #else
-    std::printf("long double skipped: IEEE binary128, CXFORM_LONG_DOUBLE_MATH is 0\n");
+    std::printf("long double skipped: CXFORM_LONG_DOUBLE_MATH is 0\n");
 #endif
     std::printf("%d mismatches in %d x 12 x 3 values (%s)\n", bad, n, CXFORM_DETERMINISM_FLAGS);
     return bad == 0 ? 0 : 1;

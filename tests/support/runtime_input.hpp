@@ -5,7 +5,7 @@
 #include <cxform/config.hpp>
 
 // The floating types whose scalar math the runtime tests exercise: long double only where
-// cxform's long double math exists (not yet on IEEE binary128 targets: CXFORM_LONG_DOUBLE_MATH).
+// cxform's long double math exists (CXFORM_LONG_DOUBLE_MATH: every long double format today).
 #if CXFORM_LONG_DOUBLE_MATH
 #  define CXFORM_TEST_MATH_TYPES float, double, long double
 #else
