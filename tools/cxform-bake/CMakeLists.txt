@@ -252,6 +252,45 @@ cxform_bake_test(overflow RC 1 ERR "overflow: the result is not finite" ARGS "sc
 cxform_bake_test(singular_inverse RC 1 ERR "singular" ARGS "inverse(projection_xy())")
 cxform_bake_test(not_rigid RC 1 ERR "not rigid.*use inverse" ARGS "rigid_inverse(scale(2, 1, 1))")
 cxform_bake_test(not_a_transform RC 1 ERR "the expression is a vector, not a transform" ARGS "axis(1, 0, 0)")
+# Orientation and camera functions (quat, Euler, look-at, perspective): the library's named
+# preconditions as messages with a caret.
+cxform_bake_test(quat_not_unit RC 1
+    ERR "1:1: error: quat: the quaternion \\(1, 1, 0, 0\\) is not unit .*write normalize\\(quat\\(1, 1, 0, 0\\)\\)\n  quat\\(1, 1, 0, 0\\)\n  \\^"
+    ARGS "quat(1, 1, 0, 0)")
+cxform_bake_test(quat_zero RC 1 ERR "normalize: the quaternion \\(0, 0, 0, 0\\) is zero" ARGS "normalize(quat(0, 0, 0, 0))")
+cxform_bake_test(slerp_not_unit RC 1 ERR "1:25: error: slerp: the quaternion \\(2, 0, 0, 0\\) is not unit"
+    ARGS "slerp(quat(1, 0, 0, 0), quat(2, 0, 0, 0), 0.5)")
+cxform_bake_test(euler_unknown_order RC 1 ERR "unknown function 'euler_intrinsic_zzy'; did you mean euler_intrinsic_zxy\\?"
+    ARGS "euler_intrinsic_zzy(1deg, 2deg, 3deg)")
+cxform_bake_test(euler_angle_without_unit RC 1 ERR "euler_extrinsic_xyz: the second angle must be an angle, not a number"
+    ARGS "euler_extrinsic_xyz(1deg, 2, 3deg)")
+cxform_bake_test(look_at_eye_equals_target RC 1
+    ERR "1:12: error: look_at_rh: the eye \\(1, 2, 3\\) and the target \\(1, 2, 3\\) are the same point.*\\(look_at_eye_equals_target\\)"
+    ARGS "look_at_rh(axis(1, 2, 3), axis(1, 2, 3), axis(0, 1, 0))")
+cxform_bake_test(look_at_up_parallel RC 1
+    ERR "1:42: error: look_at_lh: the up vector \\(0, 2, 0\\) is zero or parallel to the forward direction.*\\(look_at_up_parallel_to_forward\\)"
+    ARGS "look_at_lh(axis(0, 0, 0), axis(0, 5, 0), axis(0, 2, 0))")
+cxform_bake_test(perspective_near_zero RC 1 ERR "1:25: error: perspective: the near distance must be > 0 \\(near_must_be_positive\\)"
+    ARGS "perspective(60deg, 1.5, 0, 100)")
+cxform_bake_test(perspective_near_negative RC 1 ERR "\\(near_must_be_positive\\)" ARGS "perspective_infinite(60deg, 1.5, -1)")
+cxform_bake_test(perspective_near_equals_far RC 1 ERR "1:28: error: perspective: the far distance must be greater than the near distance 1 \\(far_must_exceed_near\\)"
+    ARGS "perspective(60deg, 1.5, 1, 1)")
+cxform_bake_test(perspective_zero_aspect RC 1 ERR "1:20: error: perspective: the aspect ratio .* \\(aspect_must_be_positive\\)"
+    ARGS "perspective(60deg, 0, 1, 2, direct3d)")
+cxform_bake_test(perspective_bad_fov RC 1 ERR "1:13: error: perspective: the field of view must be in \\(0deg, 180deg\\) \\(field_of_view_must_be_in_0_180\\)"
+    ARGS "perspective(180deg, 1.5, 1, 2)")
+cxform_bake_test(perspective_convention_call RC 1 ERR "'vulkan' is a clip convention, written without parentheses"
+    ARGS "perspective(60deg, 1.5, 1, 2, vulkan())")
+cxform_bake_test(perspective_unknown_constant RC 1 ERR "1:33: error: expected '\\(' after 'gl'" ARGS "perspective(60deg, 1.5, 1, 2, gl)")
+cxform_bake_test(perspective_mesh RC 1 ERR "1:59: error: a perspective transform cannot bake a mesh"
+    ARGS --mesh "${inputs}/cube.obj" "look_at_rh(axis(1, 2, 3), axis(0, 0, 0), axis(0, 1, 0)) * perspective(60deg, 1.5, 0.1, 100)")
+cxform_bake_test(perspective_rigid_inverse RC 1 ERR "rigid_inverse: a perspective transform is not rigid; use inverse"
+    ARGS "rigid_inverse(perspective(60deg, 1.5, 1, 2))")
+cxform_bake_test(perspective_singular_inverse RC 1 ERR "inverse: the 4x4 matrix is singular \\(matrix_is_singular\\)"
+    ARGS "inverse(projection_xy() * perspective(60deg, 1.5, 1, 2))")
+# A perspective's last column is data, written like the rest (C format: the whole 4x4).
+cxform_bake_test(perspective_c OUT "\\{-0x0p\\+0f /\\* -0 \\*/, -0x0p\\+0f /\\* -0 \\*/, -0x1\\.0cccccp\\+0f /\\* -1\\.05 \\*/, -0x1p\\+0f /\\* -1 \\*/\\},\n    \\{0x0p\\+0f /\\* 0 \\*/, 0x0p\\+0f /\\* 0 \\*/, -0x1\\.066666p\\+1f /\\* -2\\.05 \\*/, 0x0p\\+0f /\\* 0 \\*/\\}"
+    ARGS "perspective(90deg, 1, 1, 41)")
 cxform_bake_test(empty_expression RC 1 ERR "<stdin>:1:1: error: empty expression" STDIN "${inputs}/empty.txt" ARGS -e -)
 # A multi-line expression file: line:column of the error, the caret under that line only.
 cxform_bake_test(multi_line_expression_file RC 1
@@ -321,6 +360,25 @@ cxform_bake_verify(example_q15 -t q15 "rotation(axis(0.6, 0.8, 0), 30deg) * scal
 cxform_bake_verify(example_q31 -t q31 "rotation_x(-0.125turn) * shear_xy(0.25, -0.5) * scale(0.5, 0.5, 0.5)")
 cxform_bake_verify(everything_float
     "inverse(shear_xz(0.5, 0.25) * reflection(normalize(axis(1, 2, 3)))) * scale(normalize(axis(1, 1, 0)), 3) * rigid_inverse(rotation_y(1.25rad) * translation(axis(1, 2, 3))) * projection(axis(0, 0, 1)) * rotation_z(-0.3turn)")
+# Orientation and camera: quaternions (with normalize and slerp) composed with affine transforms,
+# every Euler order family, heading-pitch-bank, look-at, each clip convention, and the
+# view-projection composite look_at * perspective (a general 4x4).
+cxform_bake_verify(quat_float "rotation_z(30deg) * normalize(quat(0.9, 0.1, -0.3, 0.2)) * translation(1, 2, 3)")
+cxform_bake_verify(quat_double -t double "quat(0.5, 0.5, 0.5, 0.5) * scale(2, 1, 1) * slerp(quat(1, 0, 0, 0), normalize(quat(1, 2, 3, 4)), 0.3)")
+cxform_bake_verify(quat_q15 -t q15 "normalize(quat(1, 1, 1, 1)) * scale(0.5, 0.5, 0.5)")
+cxform_bake_verify(euler_float
+    "euler_intrinsic_zyx(30deg, 20deg, 10deg) * euler_extrinsic_xyz(0.1rad, -0.2rad, 0.3rad) * euler_intrinsic_zxz(0.125turn, 40deg, -70deg) * translation(1, 0, 0)")
+cxform_bake_verify(euler_double -t double
+    "heading_pitch_bank(30deg, -20deg, 170deg) * upright_to_object(10deg, 20deg, 30deg) * euler_extrinsic_yzy(1rad, 2rad, 3rad) * euler_intrinsic_yxz(90deg, 90deg, 0deg)")
+cxform_bake_verify(look_at_float "look_at_rh(axis(1, 2, 3), axis(0, 0, 0), axis(0, 1, 0)) * look_at_lh(axis(-1, 0.5, 4), axis(0, 1, 0), axis(0.1, 1, 0))")
+cxform_bake_verify(perspective_float "perspective(60deg, 1.5, 0.1, 100)")
+cxform_bake_verify(perspective_double_conventions -t double
+    "perspective(50deg, 1.7777778, 0.25, 500, direct3d) * perspective(1rad, 2, 1, 10, reversed(vulkan)) * perspective_infinite(0.2turn, 1.25, 0.5, reversed(metal))")
+cxform_bake_verify(view_projection_float
+    "rotation_y(15deg) * translation(0, -1, 0) * look_at_rh(axis(4, 3, 5), axis(0, 0.5, 0), axis(0, 1, 0)) * perspective(60deg, 1.5, 0.1, 100, vulkan) * scale(1, -1, 1)")
+cxform_bake_verify(view_projection_double -t double
+    "inverse(look_at_lh(axis(0, 0, -5), axis(0, 0, 0), axis(0, 1, 0)) * perspective(75deg, 1.25, 0.5, 50, direct3d)) * quat(0.5, 0.5, 0.5, 0.5)")
+cxform_bake_verify(perspective_q31 -t q31 "perspective(120deg, 2, 0.5, 2, reversed(direct3d)) * scale(0.25, 0.25, 0.25)")
 cxform_bake_verify(tiny_and_decimal_literals
     "scale(1e-40, 1.4e-45, 7) * translation(0.1, 3.4028234e38, -2.5e-39) * scale(0.3, 0.7, 1e-38)")
 cxform_bake_verify(tiny_literals_double -t double

@@ -153,6 +153,8 @@ template <class T, class S>
 struct result {
     std::string cpp_expression;  // the transform, in C++ (evaluated in T)
     std::vector<std::pair<std::string, std::string>> literals;
+    std::vector<std::string> headers;  // cxform headers the C++ expression needs (quat, euler, ...)
+    bool projective = false;           // a perspective: a general 4x4, not an affine transform
     std::array<S, 16> matrix{};
     bool mesh = false, points = false, has_normals = false, has_uvs = false;
     std::size_t vertex_count = 0, normal_count = 0;  // points: positions and normals, each its own count
@@ -332,7 +334,9 @@ result<T, typename storage<T, Q>::type> compute(const options& opt, std::string_
     result<T, S> r;
     r.cpp_expression = ev.cpp;
     r.literals = ev.literals;
-    const auto h = ev.transform.dense();
+    r.headers = ev.headers;
+    r.projective = ev.projective;
+    const auto& h = ev.matrix;
     static constexpr const char* entry_names[16] = {
         "matrix entry [0][0]", "matrix entry [0][1]", "matrix entry [0][2]", "matrix entry [0][3]",
         "matrix entry [1][0]", "matrix entry [1][1]", "matrix entry [1][2]", "matrix entry [1][3]",
@@ -342,8 +346,14 @@ result<T, typename storage<T, Q>::type> compute(const options& opt, std::string_
         for (std::size_t j = 0; j < 4; ++j)
             // The last column (0, 0, 0, 1) is the homogeneous structure, not data: its 1
             // saturating to the maximum is expected and not worth a warning.
-            r.matrix[i * 4 + j] = store<T, Q>(h[i][j], entry_names[i * 4 + j], j == 3 ? nullptr : &warnings);
+            // (A perspective's last column is data.)
+            r.matrix[i * 4 + j] = store<T, Q>(h[i][j], entry_names[i * 4 + j], j == 3 && !r.projective ? nullptr : &warnings);
     if (!mesh) return r;
+    if (ev.projective)
+        throw input_error("a perspective transform cannot bake a mesh: its points would need the division by w "
+                          "(and the ones on the camera plane have no image) and normals have no perspective image; "
+                          "bake the mesh with the affine part (the look_at) and apply the projection at draw time",
+                          ev.projective_column);
     r.mesh = true;
     r.points = opt.points;
     const bool cpp = opt.format == output_format::cpp;
@@ -495,6 +505,8 @@ std::string head_comment(const options& opt, const names& n, std::string_view ex
     }
     o += "\n * Convention: row vectors, v' = v M; 4x4 homogeneous matrix, row-major, translation\n"
          " * in the bottom row.";
+    if (r.projective)
+        o += "\n * A perspective (not affine): (x, y, z, 1) M is the clip position; divide by its w.";
     if (r.mesh && r.points) {
         o += " Mesh positions and normals are already transformed.\n";
     } else if (r.mesh) {
@@ -695,7 +707,8 @@ std::string render_cpp(const options& opt, std::string_view expression, const re
     };
     const std::string vec3 = "cxform::vec<" + elem + ", 3>";
     const std::string vec4 = "cxform::vec<" + elem + ", 4>";
-    if (n.fixed) {
+    if (n.fixed || r.projective) {
+        // Fixed point, or a perspective (not affine): the 4x4 matrix itself.
         o += "inline constexpr cxform::mat<" + elem + ", 4, 4> " + opt.name + "{{\n";
         for (std::size_t i = 0; i < 4; ++i) {
             o += "    ";
@@ -774,7 +787,10 @@ std::string render_cpp(const options& opt, std::string_view expression, const re
     o += "#include <bit>\n#include <cxform/angle.hpp>\n#include <cxform/cast.hpp>\n#include <cxform/geometry.hpp>\n"
          "#include <cxform/projection.hpp>\n#include <cxform/reflection.hpp>\n#include <cxform/rotation.hpp>\n"
          "#include <cxform/scale.hpp>\n#include <cxform/shear.hpp>\n";
-    if (!r.part_transforms.empty()) o += "#include <cxform/quat.hpp>\n";
+    std::vector<std::string> headers = r.headers;
+    if (!r.part_transforms.empty() && std::find(headers.begin(), headers.end(), "quat") == headers.end())
+        headers.emplace_back("quat");
+    for (const auto& h : headers) o += "#include <cxform/" + h + ".hpp>\n";
     const std::string ns = "cxform_bake_verify_" + opt.name;
     // The baked symbols are named with `::`: the namespace's own `transform` / `normal_matrix` /
     // `same_bits` would otherwise hide a symbol of the same name (-n transform) and the check

@@ -32,11 +32,15 @@ namespace cxform_bake {
 #include <cxform/affine.hpp>
 #include <cxform/angle.hpp>
 #include <cxform/classify.hpp>
+#include <cxform/euler.hpp>
+#include <cxform/perspective.hpp>
 #include <cxform/projection.hpp>
+#include <cxform/quat.hpp>
 #include <cxform/reflection.hpp>
 #include <cxform/rotation.hpp>
 #include <cxform/scale.hpp>
 #include <cxform/shear.hpp>
+#include <cxform/view.hpp>
 
 #include "expression.hpp"
 
@@ -150,24 +154,37 @@ T parse_number(std::string_view text, std::size_t column) {
 /// The evaluated value of a (sub)expression.
 template <class T>
 struct value {
-    enum class kind { number, angle, vector, transform };
+    enum class kind { number, angle, vector, quaternion, convention, transform };
     kind k = kind::number;
     T num{};
     std::string unit;  // angle: deg, rad or turn (num is in that unit)
     cxform::vec<T, 3> v{};
-    cxform::affine<T, 3> a{};
+    cxform::quat<T> q{T(1), T(0), T(0), T(0)};  // quaternion (not necessarily unit)
+    cxform::clip_convention conv{};            // convention
+    cxform::affine<T, 3> a{};                  // transform, unless projective
+    bool projective = false;                   // transform: a general 4x4 (a perspective) in h
+    cxform::mat<T, 4, 4> h{};
+    std::size_t projective_column = 0;  // projective: where the (first) perspective is
     std::string cpp;  // the C++ expression with the same value
+    std::string src;  // quaternion: its text in the expression (for hints)
     std::size_t column = 0;
 };
 
 /// The result: the affine transform and the C++ expression that computes the same bits, and
 /// each number literal as written with the exact value the tool read (hex), so a generated
 /// header can check that the compiler reads the decimal literal the same way.
+/// A perspective makes the value a general 4x4 (`projective`): then `matrix` holds it, `cpp` is a
+/// cxform::mat<T, 4, 4> expression and `transform` is unused; otherwise matrix == transform.dense().
+/// `headers`: the cxform headers (beyond the chapter-5 ones) the C++ expression needs.
 template <class T>
 struct evaluated {
     cxform::affine<T, 3> transform;
     std::string cpp;
     std::vector<std::pair<std::string, std::string>> literals;  // (C++ decimal literal, hex)
+    bool projective = false;
+    cxform::mat<T, 4, 4> matrix{};
+    std::size_t projective_column = 0;
+    std::vector<std::string> headers;
 };
 
 /// `text` (a number as the expression spells it) as a C++ floating literal of type T.
@@ -186,9 +203,18 @@ public:
 
     evaluated<T> run(const node& root) {
         value<T> r = eval(root);
+        if (r.k == value<T>::kind::quaternion) r = as_transform(r);
         if (r.k != value<T>::kind::transform)
             throw input_error("the expression is " + kind_name(r.k) + ", not a transform", r.column);
-        return {r.a, r.cpp, std::move(literals_)};
+        evaluated<T> e;
+        e.transform = r.a;
+        e.cpp = r.cpp;
+        e.literals = std::move(literals_);
+        e.projective = r.projective;
+        e.matrix = r.projective ? r.h : r.a.dense();
+        e.projective_column = r.projective_column;
+        e.headers = std::move(headers_);
+        return e;
     }
 
 private:
@@ -200,6 +226,8 @@ private:
             case kind::number: return "a number";
             case kind::angle: return "an angle";
             case kind::vector: return "a vector";
+            case kind::quaternion: return "a quaternion";
+            case kind::convention: return "a clip convention";
             default: return "a transform";
         }
     }
@@ -234,6 +262,11 @@ private:
     }
 
     static void check_finite_transform(const val& r, const node& n) {
+        if (r.projective) {
+            for (const auto& row : r.h.rows)
+                if (!cxform::is_finite(row)) throw input_error("overflow: the result is not finite", n.column);
+            return;
+        }
         for (const auto& row : r.a.linear.rows)
             if (!cxform::is_finite(row)) throw input_error("overflow: the result is not finite", n.column);
         if (!cxform::is_finite(r.a.translation))
@@ -249,6 +282,61 @@ private:
         check_finite_transform(r, n);
         return r;
     }
+
+    /// A general 4x4 (a perspective, or a product with one).
+    val make_projective(const node& n, const cxform::mat<T, 4, 4>& h, std::string cpp, std::size_t where) {
+        val r;
+        r.k = kind::transform;
+        r.projective = true;
+        r.h = h;
+        r.projective_column = where;
+        r.cpp = std::move(cpp);
+        r.column = n.column;
+        check_finite_transform(r, n);
+        return r;
+    }
+
+    void need(const char* header) {
+        if (std::find(headers_.begin(), headers_.end(), header) == headers_.end()) headers_.emplace_back(header);
+    }
+
+    std::string quat_text(const cxform::quat<T>& q) const {
+        std::string s = "(";
+        s += num_text(q.w) + ", " + num_text(q.x) + ", " + num_text(q.y) + ", " + num_text(q.z) + ")";
+        return s;
+    }
+
+    /// A quaternion must be unit where it is a rotation (as a transform, an argument of slerp):
+    /// the library's is_unit (|q|² within 16 ε of 1), else the hint normalize(...).
+    const cxform::quat<T>& unit_quat(const val& x, const std::string& where) const {
+        if (!cxform::is_unit(x.q))
+            throw input_error(where + "the quaternion " + quat_text(x.q) + " is not unit (|q| = " +
+                                  num_text(cxform::magnitude(x.q)) + "), so it is not a rotation; write normalize(" +
+                                  x.src + ")",
+                              x.column);
+        return x.q;
+    }
+
+    /// A unit quaternion as the affine transform of its rotation matrix: to_affine(q).
+    val as_transform(const val& x) {
+        unit_quat(x, x.src.rfind("quat", 0) == 0 ? "quat: " : "");
+        val r;
+        r.k = kind::transform;
+        r.a = cxform::to_affine(x.q);
+        r.cpp = "cxform::to_affine(" + x.cpp + ")";
+        r.column = x.column;
+        return r;
+    }
+
+    /// x as a transform: a transform as it is, a quaternion as its rotation; else the error.
+    val transform_arg(const val& x, const node& call, const char* what) {
+        if (x.k == kind::quaternion) return as_transform(x);
+        expect(x, kind::transform, call, what);
+        return x;
+    }
+
+    static cxform::mat<T, 4, 4> dense4(const val& x) { return x.projective ? x.h : cxform::dense(x.a); }
+    static std::string dense4_cpp(const val& x) { return "cxform::dense(" + x.cpp + ")"; }
 
     const val& expect(const val& x, kind k, const node& call, const char* what) {
         if (x.k != k) {
@@ -316,18 +404,28 @@ private:
             }
             case node::kind::product: {
                 val acc = eval(*n.children[0]);
+                if (acc.k == kind::quaternion) acc = as_transform(acc);
                 if (acc.k != kind::transform)
                     throw input_error("'*' composes transforms; this is " + kind_name(acc.k), acc.column);
                 for (std::size_t i = 1; i < n.children.size(); ++i) {
-                    const val rhs = eval(*n.children[i]);
+                    val rhs = eval(*n.children[i]);
+                    if (rhs.k == kind::quaternion) rhs = as_transform(rhs);
                     if (rhs.k != kind::transform)
                         throw input_error("'*' composes transforms; this is " + kind_name(rhs.k), rhs.column);
-                    acc = make_transform(n, acc.a * rhs.a, "(" + acc.cpp + " * " + rhs.cpp + ")");
+                    if (acc.projective || rhs.projective) {
+                        // A perspective in the product: the 4x4 homogeneous product of the dense forms.
+                        const std::size_t where = acc.projective ? acc.projective_column : rhs.projective_column;
+                        acc = make_projective(n, dense4(acc) * dense4(rhs),
+                                              "(" + dense4_cpp(acc) + " * " + dense4_cpp(rhs) + ")", where);
+                    } else {
+                        acc = make_transform(n, acc.a * rhs.a, "(" + acc.cpp + " * " + rhs.cpp + ")");
+                    }
                 }
                 acc.column = n.column;
                 return acc;
             }
             case node::kind::call: return call(n);
+            case node::kind::name: return constant(n);
         }
         throw input_error("internal: unknown node", n.column);
     }
@@ -348,8 +446,19 @@ private:
             r.cpp = vec_cpp(r.v);
             return r;
         }
+        if (f == "normalize" && args.size() == 1 && args[0].k == kind::quaternion) {
+            const auto& x = args[0];
+            if (!cxform::try_normalize(x.q))
+                throw input_error("normalize: the quaternion " + quat_text(x.q) + " is zero (or its magnitude under/overflows in " + type_name<T>() + ")", x.column);
+            val r = x;
+            r.q = cxform::normalize(x.q);
+            r.column = n.column;
+            r.src = source(n);
+            r.cpp = "cxform::normalize(" + x.cpp + ")";
+            return r;
+        }
         if (f == "normalize") {
-            arity(n, args, 1, "normalize(axis(x, y, z))");
+            arity(n, args, 1, "normalize(axis(x, y, z)) or normalize(quat(w, x, y, z))");
             const auto& x = expect(args[0], kind::vector, n, "the argument");
             const auto u = cxform::try_normalize(x.v);
             if (!u) throw input_error("normalize: the vector " + vec_text(x.v) + " has no direction (it is zero, or its length under/overflows in " + type_name<T>() + ")", x.column);
@@ -447,7 +556,17 @@ private:
         }
         if (f == "inverse" || f == "rigid_inverse") {
             arity(n, args, 1, (f + "(transform)").c_str());
-            const auto& x = expect(args[0], kind::transform, n, "the argument");
+            const val x = transform_arg(args[0], n, "the argument");
+            if (x.projective) {
+                if (f == "rigid_inverse")
+                    throw input_error("rigid_inverse: a perspective transform is not rigid; use inverse(...)", x.column);
+                // The library's inverse(mat) (classical adjoint over the determinant), guarded
+                // by its own determinant so the precondition (matrix_is_singular) never fires.
+                const T det = cxform::determinant(x.h);
+                if (!(det != T(0)) || !cxform::is_finite(det) || !cxform::try_inverse(x.h))
+                    throw input_error("inverse: the 4x4 matrix is singular (matrix_is_singular): it has no inverse", x.column);
+                return make_projective(n, cxform::inverse(x.h), "cxform::inverse(" + x.cpp + ")", x.projective_column);
+            }
             if (f == "rigid_inverse") {
                 if (!cxform::is_rigid(x.a))
                     throw input_error("rigid_inverse: the transform is not rigid (its linear part is not orthonormal); use inverse(...)", x.column);
@@ -457,10 +576,181 @@ private:
             if (!inv) throw input_error("inverse: the transform is singular (a projection has no inverse)", x.column);
             return make_transform(n, *inv, "cxform::inverse(" + x.cpp + ")");
         }
+        if (f == "quat") {
+            arity(n, args, 4, "quat(w, x, y, z)");
+            T c[4];
+            for (std::size_t i = 0; i < 4; ++i) c[i] = expect(args[i], kind::number, n, "each component").num;
+            val r;
+            r.k = kind::quaternion;
+            r.column = n.column;
+            r.q = cxform::quat<T>{c[0], c[1], c[2], c[3]};
+            r.src = source(n);
+            r.cpp = "cxform::quat<" + T_ + ">{" + hex_literal(c[0]) + ", " + hex_literal(c[1]) + ", " +
+                    hex_literal(c[2]) + ", " + hex_literal(c[3]) + "}";
+            need("quat");
+            return r;
+        }
+        if (f == "slerp") {
+            arity(n, args, 3, "slerp(quat(...), quat(...), t)");
+            const auto& a = unit_quat(expect(args[0], kind::quaternion, n, "the first argument"), "slerp: ");
+            const auto& b = unit_quat(expect(args[1], kind::quaternion, n, "the second argument"), "slerp: ");
+            const T t = expect(args[2], kind::number, n, "t").num;
+            val r;
+            r.k = kind::quaternion;
+            r.column = n.column;
+            r.q = cxform::slerp(a, b, t);
+            r.src = source(n);
+            r.cpp = "cxform::slerp(" + args[0].cpp + ", " + args[1].cpp + ", " + hex_literal(t) + ")";
+            return r;
+        }
+        if (f == "heading_pitch_bank" || f == "upright_to_object") {
+            arity(n, args, 3, (f + "(heading, pitch, bank)").c_str());
+            const auto& h = expect(args[0], kind::angle, n, "the heading");
+            const auto& p = expect(args[1], kind::angle, n, "the pitch");
+            const auto& b = expect(args[2], kind::angle, n, "the bank");
+            const cxform::heading_pitch_bank<T> e{angle_of(h), angle_of(p), angle_of(b)};
+            const std::string e_cpp = "cxform::heading_pitch_bank<" + T_ + ">{" + angle_cpp(h) + ", " + angle_cpp(p) +
+                                      ", " + angle_cpp(b) + "}";
+            need("euler");
+            if (f == "upright_to_object")
+                return make_transform(n, cxform::to_affine(cxform::upright_to_object(e)),
+                                      "cxform::to_affine(cxform::upright_to_object(" + e_cpp + "))");
+            return make_transform(n, cxform::to_affine(cxform::object_to_upright(e)),
+                                  "cxform::to_affine(cxform::object_to_upright(" + e_cpp + "))");
+        }
+        if (f.rfind("euler_", 0) == 0) {
+            for (const auto& o : euler_orders()) {
+                if (f != o.tool_name) continue;
+                arity(n, args, 3, (f + "(first, second, third)").c_str());
+                const auto& a = expect(args[0], kind::angle, n, "the first angle");
+                const auto& b = expect(args[1], kind::angle, n, "the second angle");
+                const auto& c = expect(args[2], kind::angle, n, "the third angle");
+                need("euler");
+                return make_transform(n, o.make(angle_of(a), angle_of(b), angle_of(c)),
+                                      "cxform::to_affine(cxform::euler_angles<" + T_ + ", cxform::" + o.order_name +
+                                          ">{" + angle_cpp(a) + ", " + angle_cpp(b) + ", " + angle_cpp(c) + "})");
+            }
+        }
+        if (f == "look_at_rh" || f == "look_at_lh") {
+            arity(n, args, 3, (f + "(axis(eye), axis(target), axis(up))").c_str());
+            const auto& eye = expect(args[0], kind::vector, n, "the eye");
+            const auto& target = expect(args[1], kind::vector, n, "the target");
+            const auto& up = expect(args[2], kind::vector, n, "the up vector");
+            const bool lh = f == "look_at_lh";
+            // The library's own test (detail::make_frame), so the tool refuses exactly what would
+            // violate look_at's preconditions, with the precondition's name.
+            const int why = cxform::detail::make_frame(eye.v, target.v, up.v,
+                                                       lh ? cxform::handedness::left : cxform::handedness::right)
+                                .error;
+            if (why == 1)
+                throw input_error(f + ": the eye " + vec_text(eye.v) + " and the target " + vec_text(target.v) +
+                                      " are the same point, so there is no forward direction (look_at_eye_equals_target)",
+                                  eye.column);
+            if (why != 0)
+                throw input_error(f + ": the up vector " + vec_text(up.v) +
+                                      " is zero or parallel to the forward direction, so there is no right axis "
+                                      "(look_at_up_parallel_to_forward)",
+                                  up.column);
+            need("view");
+            const auto a = lh ? cxform::look_at_lh(eye.v, target.v, up.v) : cxform::look_at_rh(eye.v, target.v, up.v);
+            return make_transform(n, a, "cxform::" + f + "(" + eye.cpp + ", " + target.cpp + ", " + up.cpp + ")");
+        }
+        if (f == "reversed") {
+            arity(n, args, 1, "reversed(opengl), reversed(direct3d), reversed(vulkan) or reversed(metal)");
+            val r = expect(args[0], kind::convention, n, "the argument");
+            r.conv = cxform::reversed(r.conv);
+            r.cpp = "cxform::reversed(" + r.cpp + ")";
+            r.column = n.column;
+            return r;
+        }
+        if (f == "perspective" || f == "perspective_infinite") {
+            const bool inf = f == "perspective_infinite";
+            const std::size_t base = inf ? 3 : 4;
+            const char* usage = inf ? "perspective_infinite(fov_y, aspect, near[, convention])"
+                                    : "perspective(fov_y, aspect, near, far[, convention])";
+            if (args.size() != base && args.size() != base + 1)
+                throw input_error(f + " takes " + std::to_string(base) + " or " + std::to_string(base + 1) +
+                                      " arguments: " + usage,
+                                  n.column);
+            const auto& fov = expect(args[0], kind::angle, n, "the vertical field of view");
+            const auto& aspect = expect(args[1], kind::number, n, "the aspect ratio");
+            const auto& nr = expect(args[2], kind::number, n, "the near distance");
+            const val* fr = inf ? nullptr : &expect(args[3], kind::number, n, "the far distance");
+            cxform::clip_convention c = cxform::opengl;
+            std::string c_cpp = "cxform::opengl";
+            if (args.size() == base + 1) {
+                const auto& cv = expect(args[base], kind::convention, n, "the convention");
+                c = cv.conv;
+                c_cpp = cv.cpp;
+            }
+            // The library's preconditions, in its order, with their names.
+            const cxform::angle<T> th = angle_of(fov);
+            if (!cxform::detail::fov_ok(th))
+                throw input_error(f + ": the field of view must be in (0deg, 180deg) (field_of_view_must_be_in_0_180)", fov.column);
+            if (!cxform::detail::positive_finite(aspect.num))
+                throw input_error(f + ": the aspect ratio (width / height) must be > 0 (aspect_must_be_positive)", aspect.column);
+            if (!cxform::detail::positive_finite(nr.num))
+                throw input_error(f + ": the near distance must be > 0 (near_must_be_positive)", nr.column);
+            if (fr && !(fr->num > nr.num))
+                throw input_error(f + ": the far distance must be greater than the near distance " + num_text(nr.num) +
+                                      " (far_must_exceed_near)",
+                                  fr->column);
+            need("perspective");
+            if (inf)
+                return make_projective(n, cxform::perspective_infinite(th, aspect.num, nr.num, c),
+                                       "cxform::perspective_infinite(" + angle_cpp(fov) + ", " + hex_literal(aspect.num) +
+                                           ", " + hex_literal(nr.num) + ", " + c_cpp + ")",
+                                       n.column);
+            return make_projective(n, cxform::perspective(th, aspect.num, nr.num, fr->num, c),
+                                   "cxform::perspective(" + angle_cpp(fov) + ", " + hex_literal(aspect.num) + ", " +
+                                       hex_literal(nr.num) + ", " + hex_literal(fr->num) + ", " + c_cpp + ")",
+                                   n.column);
+        }
+        if (f == "opengl" || f == "direct3d" || f == "vulkan" || f == "metal")
+            throw input_error("'" + f + "' is a clip convention, written without parentheses: perspective(60deg, 1.5, 0.1, 100, " + f + ")", n.column);
         if (f == "nan" || f == "NaN" || f == "inf" || f == "infinity")
             throw input_error("'" + f + "' is not allowed: every value must be a finite number", n.column);
         throw input_error("unknown function '" + f + "'" + suggestion(f) + " (see cxform-bake --help for the list)",
                           n.column);
+    }
+
+    /// A bare name: a clip convention of <cxform/perspective.hpp>, or the parser's old error.
+    val constant(const node& n) {
+        val r;
+        r.k = kind::convention;
+        r.column = n.column;
+        r.cpp = "cxform::" + n.text;
+        if (n.text == "opengl") r.conv = cxform::opengl;
+        else if (n.text == "direct3d") r.conv = cxform::direct3d;
+        else if (n.text == "vulkan") r.conv = cxform::vulkan;
+        else if (n.text == "metal") r.conv = cxform::metal;
+        else throw input_error("expected '(' after '" + n.text + "'", n.after);
+        need("perspective");
+        return r;
+    }
+
+    /// The 24 Euler orders of <cxform/euler.hpp> (intrinsic_xyz, extrinsic_zxz, ...) as the tool's
+    /// functions euler_intrinsic_xyz(...), euler_extrinsic_zxz(...), each
+    /// to_affine(euler_angles<T, order>{first, second, third}).
+    struct euler_entry {
+        const char* tool_name;
+        const char* order_name;
+        cxform::affine<T, 3> (*make)(const cxform::angle<T>&, const cxform::angle<T>&, const cxform::angle<T>&);
+    };
+    template <cxform::euler_order O>
+    static cxform::affine<T, 3> euler_affine(const cxform::angle<T>& a, const cxform::angle<T>& b,
+                                             const cxform::angle<T>& c) {
+        return cxform::to_affine(cxform::euler_angles<T, O>{a, b, c});
+    }
+    static const std::vector<euler_entry>& euler_orders() {
+#define CXFORM_BAKE_EULER(abc) {"euler_intrinsic_" #abc, "intrinsic_" #abc, &euler_affine<cxform::intrinsic_##abc>}, \
+                               {"euler_extrinsic_" #abc, "extrinsic_" #abc, &euler_affine<cxform::extrinsic_##abc>}
+        static const std::vector<euler_entry> table{
+            CXFORM_BAKE_EULER(xyz), CXFORM_BAKE_EULER(xzy), CXFORM_BAKE_EULER(yxz), CXFORM_BAKE_EULER(yzx),
+            CXFORM_BAKE_EULER(zxy), CXFORM_BAKE_EULER(zyx), CXFORM_BAKE_EULER(xyx), CXFORM_BAKE_EULER(xzx),
+            CXFORM_BAKE_EULER(yxy), CXFORM_BAKE_EULER(yzy), CXFORM_BAKE_EULER(zxz), CXFORM_BAKE_EULER(zyz)};
+#undef CXFORM_BAKE_EULER
+        return table;
     }
 
     // "; did you mean 'translation'?" for a misspelt or other-library name, or "".
@@ -472,14 +762,25 @@ private:
             {"scaling", "scale"},         {"reflect", "reflection"},  {"mirror", "reflection"},
             {"project", "projection"},    {"invert", "inverse"},      {"inv", "inverse"},
             {"normalise", "normalize"},   {"vector", "axis"},         {"vec3", "axis"},
-            {"deg", "degrees"},           {"rad", "radians"},         {"id", "identity"}};
+            {"deg", "degrees"},           {"rad", "radians"},         {"id", "identity"},
+            {"quaternion", "quat"},       {"lookat", "look_at_rh"},   {"look_at", "look_at_rh or look_at_lh"},
+            {"lookAt", "look_at_rh"},     {"perspective_fov", "perspective"},
+            {"euler", "euler_intrinsic_zyx (or another order: euler_{intrinsic,extrinsic}_xyz, ...)"},
+            {"hpb", "heading_pitch_bank"}};
         for (const auto& [from, to] : aliases)
             if (f == from) return "; did you mean " + std::string(to) + "?";
         static constexpr std::string_view known[] = {
             "axis", "vec", "normalize", "degrees", "radians", "turns", "identity", "rotation", "rotation_x",
             "rotation_y", "rotation_z", "scale", "projection", "reflection", "projection_xy", "projection_xz",
             "projection_yz", "reflection_xy", "reflection_xz", "reflection_yz", "shear_xy", "shear_xz", "shear_yz",
-            "translation", "inverse", "rigid_inverse"};
+            "translation", "inverse", "rigid_inverse", "quat", "slerp", "heading_pitch_bank", "upright_to_object",
+            "look_at_rh", "look_at_lh", "perspective", "perspective_infinite", "reversed",
+            "euler_intrinsic_xyz", "euler_intrinsic_xzy", "euler_intrinsic_yxz", "euler_intrinsic_yzx",
+            "euler_intrinsic_zxy", "euler_intrinsic_zyx", "euler_intrinsic_xyx", "euler_intrinsic_xzx",
+            "euler_intrinsic_yxy", "euler_intrinsic_yzy", "euler_intrinsic_zxz", "euler_intrinsic_zyz",
+            "euler_extrinsic_xyz", "euler_extrinsic_xzy", "euler_extrinsic_yxz", "euler_extrinsic_yzx",
+            "euler_extrinsic_zxy", "euler_extrinsic_zyx", "euler_extrinsic_xyx", "euler_extrinsic_xzx",
+            "euler_extrinsic_yxy", "euler_extrinsic_yzy", "euler_extrinsic_zxz", "euler_extrinsic_zyz"};
         // The closest known name within edit distance 2 (case-insensitive), if there is one.
         std::string_view best;
         std::size_t best_d = 3;
@@ -506,6 +807,7 @@ private:
 
     std::string_view expr_;
     std::vector<std::pair<std::string, std::string>> literals_;
+    std::vector<std::string> headers_;
 };
 
 /// Parses and evaluates `expression` in element type T.

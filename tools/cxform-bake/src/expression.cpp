@@ -201,8 +201,12 @@ private:
                     throw input_error("'" + n->text + "' is not allowed: every value must be a finite number",
                                       cur_.column);
                 advance();
-                if (cur_.k != token::kind::lparen)
-                    throw input_error("expected '(' after '" + n->text + "'", cur_.column);
+                if (cur_.k != token::kind::lparen) {
+                    // A constant (opengl, direct3d, ...): the evaluator decides whether it is one.
+                    n->k = node::kind::name;
+                    n->after = cur_.column;
+                    return n;
+                }
                 const std::size_t open = cur_.column;
                 advance();
                 if (cur_.k == token::kind::rparen) {

@@ -26,10 +26,11 @@ struct input_error : std::runtime_error {
 
 /// One node of a parsed expression.
 struct node {
-    enum class kind { number, call, product, negate };
+    enum class kind { number, call, product, negate, name };
     kind k = kind::number;
     std::size_t column = 0;  ///< where the node starts in the expression
-    std::string text;        ///< number: its spelling; call: the function name
+    std::string text;        ///< number: its spelling; call, name: the function or constant name
+    std::size_t after = 0;   ///< name: where the token after it starts (for "expected '('")
     std::string unit;        ///< number: "" or deg / rad / turn
     std::vector<std::unique_ptr<node>> children;  ///< call: arguments; product: factors; negate: 1
 };
@@ -40,7 +41,9 @@ inline constexpr std::size_t max_length = 4096;
 inline constexpr std::size_t max_depth = 64;
 
 /// Parses `text` (grammar: product := unary ('*' unary)*; unary := '-' unary | primary;
-/// primary := number [unit] | name '(' [product (',' product)*] ')' | '(' product ')').
+/// primary := number [unit] | name '(' [product (',' product)*] ')' | name | '(' product ')').
+/// A bare name (no parentheses) is a constant such as a clip convention (`opengl`); the
+/// evaluator rejects any other with "expected '(' after ...".
 /// Throws input_error with the column of the offending token.
 [[nodiscard]] std::unique_ptr<node> parse(std::string_view text);
 
