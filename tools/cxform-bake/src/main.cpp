@@ -43,6 +43,17 @@ factor applies first. Functions (cxform's names):
   shear_xy(s, t)  shear_xz(s, t)  shear_yz(s, t)
   translation(x, y, z)  translation(axis(x, y, z))  identity()  inverse(T)  rigid_inverse(T)
   axis(x, y, z) / vec(x, y, z)  normalize(axis(...))
+Orientation (<cxform/quat.hpp>, <cxform/euler.hpp>), composable with the above:
+  quat(w, x, y, z) (unit; normalize(quat(...)))  slerp(QUAT, QUAT, t)
+  heading_pitch_bank(h, p, b) (object-to-upright)  upright_to_object(h, p, b)
+  euler_intrinsic_ABC(a1, a2, a3)  euler_extrinsic_ABC(a1, a2, a3): the library's orders
+    intrinsic_ABC / extrinsic_ABC, ABC = xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz
+Camera (<cxform/view.hpp>, <cxform/perspective.hpp>):
+  look_at_rh(axis(eye), axis(target), axis(up))  look_at_lh(...)
+  perspective(FOV_Y, aspect, near, far[, CONVENTION])  perspective_infinite(FOV_Y, aspect, near[, C])
+  CONVENTION: opengl (default, z in [-1, 1]), direct3d, vulkan, metal (z in [0, 1]), reversed(C)
+  A perspective makes the result a general 4x4 (look_at_rh(...) * perspective(...) is the
+  view-projection matrix); it cannot bake a mesh.
 ANGLE: 30deg, 30_deg, 0.5rad, 0.25turn, degrees(x), radians(x), turns(x) (no space, no '°').
 Axes and normals must be unit length (write normalize(axis(1, 1, 0)) otherwise).
 
