@@ -9,6 +9,8 @@
 
 #include <cxform/approx.hpp>
 #include <cxform/bake.hpp>
+#include <cxform/euler.hpp>
+#include <cxform/quat.hpp>
 #include <cxform/structure.hpp>
 
 namespace demo {
@@ -82,6 +84,32 @@ static_assert(line_baked[0].tangent == direction3d{0.0, 1.0, 0.0} && line_baked[
 // A projection is fine when there are no normals (points and directions only).
 constexpr auto flat = bake(line, mat3d{{{1, 0, 0}, {0, 0, 0}, {0, 0, 1}}});
 static_assert(flat[1].position == point3d{2.0, 0.0, 0.0});
+
+// Orientation kinds (issue 12): a quaternion and Euler angles are 3x3 matrix_like, so bake takes
+// them directly and through the affine transforms built from them.
+// Half a turn about z, [0, (0, 0, 1)]: x -> -x, y -> -y, exactly.
+constexpr quat<float> qz180{0.0f, 0.0f, 0.0f, 1.0f};
+constexpr auto q_baked = bake(quad, qz180);
+static_assert(q_baked[0].position == point3f{-1.0f, 0.0f, 0.0f} && q_baked[1].position == point3f{0.0f, -1.0f, 0.0f});
+static_assert(q_baked[1].normal == normal3f{-1.0f, 0.0f, 0.0f} && q_baked[1].uv == vec2f{1.0f, 0.5f});
+// A quaternion composed with a translation (quat * affine: an affine), and a general one: each
+// vertex as the typed geometry operations give it under to_affine(q) * t.
+constexpr auto q30 = normalize(quat<float>{0.9f, 0.1f, -0.3f, 0.2f});
+constexpr affine3f q_then_t = q30 * translation(1.0f, 2.0f, 3.0f);
+constexpr auto qt_baked = bake(quad, q_then_t);
+static_assert(qt_baked[0].position == quad[0].position * q_then_t && qt_baked[1].normal == quad[1].normal * q_then_t);
+static_assert(within_ulps(qt_baked[0].position.coords, quad[0].position.coords * to_matrix(q30) + vec3f{1.0f, 2.0f, 3.0f}, 2));
+// Euler angles: a quarter turn about z (intrinsic z-y-x, multiples of 90 degrees: exact) is rz90.
+constexpr euler_angles<float, intrinsic_zyx> ez90{degrees(90.0f), degrees(0.0f), degrees(0.0f)};
+static_assert(bake(quad, ez90)[0].position == point3f{0.0f, 1.0f, 0.0f});
+static_assert(bake(quad, ez90 * sx2 * translation(1.0f, 2.0f, 3.0f))[1].position == baked[1].position);
+// A general Euler rotation and heading-pitch-bank, composed: bake equals the per-vertex operations.
+constexpr euler_angles<double, extrinsic_xyz> exyz{radians(0.1), radians(-0.2), radians(0.3)};
+constexpr affine3d e_then_t = exyz * translation(0.0, 0.0, 5.0);
+constexpr auto e_baked = bake(line, e_then_t);
+static_assert(e_baked[1].position == line[1].position * e_then_t && e_baked[1].tangent == line[1].tangent * e_then_t);
+constexpr auto hpb = object_to_upright(heading_pitch_bank<double>{degrees(30.0), degrees(-20.0), degrees(10.0)});
+static_assert(bake(line, hpb * e_then_t)[1].position == line[1].position * (hpb * e_then_t));
 
 // An empty array bakes to an empty array.
 static_assert(bake(std::array<vertex, 0>{}, xf).empty());
