@@ -2,7 +2,9 @@
 // Distributed under the Boost Software License, Version 1.0.
 #pragma once
 
+#include <bit>
 #include <concepts>
+#include <cstdint>
 #include <limits>
 #include <type_traits>
 
@@ -55,19 +57,46 @@ template <class T>
 
 }  // namespace detail
 
-/// True when x is NaN. Comparison only: no arithmetic, so it is usable in constant expressions
-/// on NaN and infinities (which Clang's evaluator rejects as arithmetic results).
+namespace detail {
+// The encoding of float and double as an unsigned integer of the same size, with the sign
+// cleared: NaN is above the infinity's encoding, infinities equal it. Integer operations only, so
+// the classification holds whatever floating-point flags are in force (-ffinite-math-only lets a
+// compiler fold x != x and x < inf away, and Clang 19 then treats the paths as undefined).
+template <class T>
+inline constexpr bool has_integer_encoding = std::is_same_v<T, float> || std::is_same_v<T, double>;
+template <class T>
+using encoding_t = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+template <class T>
+[[nodiscard, gnu::always_inline]] constexpr encoding_t<T> magnitude_bits(const T& x) noexcept {
+    constexpr encoding_t<T> sign = encoding_t<T>(1) << (8 * sizeof(T) - 1);
+    return std::bit_cast<encoding_t<T>>(x) & ~sign;
+}
+template <class T>
+inline constexpr encoding_t<T> infinity_bits =
+    sizeof(T) == 4 ? encoding_t<T>(0x7f800000u) : encoding_t<T>(0x7ff0000000000000u);
+}  // namespace detail
+
+/// True when x is NaN. No arithmetic, so it is usable in constant expressions on NaN and
+/// infinities (which Clang's evaluator rejects as arithmetic results); for float and double an
+/// integer test of the encoding, so it holds under any floating-point flags.
 template <scalar T>
 [[nodiscard]] constexpr bool is_nan(const T& x) noexcept {
-    return !detail::exactly_equal(x, x);
+    if constexpr (detail::has_integer_encoding<T>) {
+        return detail::magnitude_bits(x) > detail::infinity_bits<T>;
+    } else {
+        return !detail::exactly_equal(x, x);
+    }
 }
 
-/// True when x is neither NaN nor infinite (always true for types without those values).
+/// True when x is neither NaN nor infinite (always true for types without those values); for
+/// float and double an integer test of the encoding (see is_nan).
 template <scalar T>
 [[nodiscard]] constexpr bool is_finite(const T& x) noexcept {
-    if constexpr (std::numeric_limits<T>::has_infinity) {
-        return detail::exactly_equal(x, x) && x < std::numeric_limits<T>::infinity() &&
-               -std::numeric_limits<T>::infinity() < x;
+    if constexpr (detail::has_integer_encoding<T>) {
+        return detail::magnitude_bits(x) < detail::infinity_bits<T>;
+    } else if constexpr (std::numeric_limits<T>::has_infinity) {
+        return detail::exactly_equal(x, x) && x <= (std::numeric_limits<T>::max)() &&
+               -(std::numeric_limits<T>::max)() <= x;
     } else {
         return detail::exactly_equal(x, x);
     }

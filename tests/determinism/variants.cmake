@@ -2,14 +2,14 @@
 # each "name|flags", built with exactly those flags last on the compile line (cxform's targets add
 # no option; tests/determinism checks compile_commands.json). The flag sets that cannot keep the
 # bits stop with a named error instead (tests/flags).
-set(cxform_determinism_variants "O0|-O0" "O2|-O2")
+set(cxform_determinism_variants "O0|-O0" "O2|-O2" "finite_math_only|-O2 -ffinite-math-only"
+    "rounding_math|-O2 -frounding-math")
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     # Plain -ffp-contract=fast makes Clang fuse across statements disregarding pragmas (its
     # manual): not supported (docs/determinism.md). Its pragma-honouring spelling is tested.
     set(cxform_fast_contract "-Xclang -ffp-contract=fast-honor-pragmas")
-    # Clang keeps these inside cxform's float_control(precise) regions.
-    list(APPEND cxform_determinism_variants "unsafe_math|-O2 -funsafe-math-optimizations"
-        "rounding_math|-O2 -frounding-math")
+    # Clang keeps it out of cxform's float_control(precise) regions.
+    list(APPEND cxform_determinism_variants "unsafe_math|-O2 -funsafe-math-optimizations")
 else()
     set(cxform_fast_contract "-ffp-contract=fast")
 endif()

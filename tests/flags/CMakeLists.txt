@@ -4,15 +4,17 @@
 # opt-in CXFORM_ACCEPT_FP_DIFFERENCES builds it. (The flag sets that do keep the bits are the
 # variants of tests/determinism and tests/determinism_core.)
 set(probe "${CMAKE_CURRENT_SOURCE_DIR}/probe.cpp")
+# Clang 18+ deprecates -Ofast (a warning, an error under -Werror, before cxform's own error).
+set(ofast "-Ofast")
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 18)
+    set(ofast "-Ofast -Wno-deprecated-ofast")
+endif()
 set(cases
     "fast_math|-O2 -ffast-math|-ffast-math / -Ofast"
-    "ofast|-Ofast|-ffast-math / -Ofast"
-    "finite_math_only|-O2 -ffinite-math-only|-ffinite-math-only")
+    "ofast|${ofast}|-ffast-math / -Ofast")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    # Clang keeps these inside cxform's float_control(precise) regions (tests/determinism).
-    list(APPEND cases
-        "unsafe_math|-O2 -funsafe-math-optimizations|-funsafe-math-optimizations"
-        "rounding_math|-O2 -frounding-math|-frounding-math")
+    # Clang keeps it out of cxform's float_control(precise) regions (tests/determinism).
+    list(APPEND cases "unsafe_math|-O2 -funsafe-math-optimizations|-funsafe-math-optimizations")
 endif()
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$" AND NOT CMAKE_CROSSCOMPILING)
     list(APPEND cases "x87|-m32 -mfpmath=387|x87 excess precision")
@@ -30,7 +32,16 @@ foreach(c IN LISTS cases)
                 -P "${PROJECT_SOURCE_DIR}/cmake/check_compile_fail.cmake")
     set_tests_properties("flags.${name}.named_error" PROPERTIES LABELS "flags")
 endforeach()
-# The opt-in accepts different run-time bits and builds.
+# The opt-in accepts different run-time bits and builds (warning-free: no special-value test is
+# a floating-point operation Clang 19 would call undefined under fast-math).
 add_test(NAME flags.fast_math.opt_in
     COMMAND ${CXFORM_STATIC_COMPILE} -O2 -ffast-math -DCXFORM_ACCEPT_FP_DIFFERENCES "${probe}")
 set_tests_properties(flags.fast_math.opt_in PROPERTIES LABELS "flags")
+# Under the opt-in, fast-math gives other bits but never a crash: Clang 19 used to jump to
+# address 0 in sin(degrees(0.3)) (finite-math made the special-value comparisons undefined).
+add_executable(cxform_flags_fast_math_runs probe_runs.cpp)
+target_link_libraries(cxform_flags_fast_math_runs PRIVATE cxform::cxform cxform_warnings)
+target_compile_options(cxform_flags_fast_math_runs PRIVATE -O2 -ffast-math)
+target_compile_definitions(cxform_flags_fast_math_runs PRIVATE CXFORM_ACCEPT_FP_DIFFERENCES)
+add_test(NAME flags.fast_math.opt_in_runs COMMAND cxform_flags_fast_math_runs)
+set_tests_properties(flags.fast_math.opt_in_runs PROPERTIES LABELS "flags")

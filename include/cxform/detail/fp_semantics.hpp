@@ -9,16 +9,15 @@
 // --- flag sets that cannot keep the bits -----------------------------------------------------
 // A flag set that lets the compiler change results at run time but not in constant evaluation
 // stops the build here, naming the flag and the way out. Define CXFORM_ACCEPT_FP_DIFFERENCES to
-// build anyway and accept run-time bits that differ from the compile-time ones.
+// build anyway and accept run-time bits that differ from the compile-time ones (special values
+// still never crash: NaN and infinity are recognised from their encodings, scalar.hpp).
+// -ffinite-math-only and -frounding-math keep the bits (tests/determinism; cxform classifies
+// special values by their encoding, and assumes the default rounding mode at run time).
 #if !defined(CXFORM_ACCEPT_FP_DIFFERENCES)
 #  if defined(__FAST_MATH__)
 #    error "cxform: -ffast-math / -Ofast let the compiler re-associate and drop special values, so run-time results would differ from compile-time ones. Build cxform's translation units without it (-O3 is fine), or define CXFORM_ACCEPT_FP_DIFFERENCES to accept different run-time bits (docs/determinism.md)."
-#  elif defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
-#    error "cxform: -ffinite-math-only lets the compiler assume no NaN or infinity, so cxform's special-value handling would be compiled away. Build without it, or define CXFORM_ACCEPT_FP_DIFFERENCES (docs/determinism.md)."
 #  elif defined(__ASSOCIATIVE_MATH__) || defined(__RECIPROCAL_MATH__)
 #    error "cxform: -funsafe-math-optimizations / -fassociative-math / -freciprocal-math change floating-point results at run time only. Build without them, or define CXFORM_ACCEPT_FP_DIFFERENCES (docs/determinism.md)."
-#  elif defined(__ROUNDING_MATH__)
-#    error "cxform: -frounding-math makes inexact constant evaluation ill-formed on GCC and run-time results depend on the rounding mode; cxform assumes round-to-nearest. Build without it, or define CXFORM_ACCEPT_FP_DIFFERENCES (docs/determinism.md)."
 #  elif (defined(__FLT_EVAL_METHOD__) && __FLT_EVAL_METHOD__ != 0 && __FLT_EVAL_METHOD__ != -1) || \
        (defined(__i386__) && !defined(__SSE2_MATH__))
 #    error "cxform: x87 excess precision (32-bit x86 with -mfpmath=387, FLT_EVAL_METHOD == 2) rounds float and double twice at run time. Build with -msse2 -mfpmath=sse, or define CXFORM_ACCEPT_FP_DIFFERENCES (docs/determinism.md)."
