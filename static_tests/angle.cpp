@@ -69,7 +69,7 @@ static_assert(sin(turns(1e9 + 0.25)) == 1.0);
 static_assert(sin(degrees(1e22)) == sin(degrees(280.0)));  // 1e22 = 280 (mod 360), exactly
 
 // Same value whichever unit it is written in (1 ulp: the radians path rounds once more).
-static_assert(sin(radians(0.5)) == sin(0.5) && cos(1.5_rad) == cos(1.5));
+static_assert(sin(radians(0.5)) == cxform::sin(0.5) && cos(1.5_rad) == cxform::cos(1.5));
 }  // namespace
 
 namespace {

@@ -9,6 +9,28 @@
 
 namespace {
 using namespace cxform;
+// With libc++ the C library's ::sin(double) ... are visible too (its headers include <cmath>), and
+// a using-directive makes an unqualified sin(0.5) ambiguous (by design: never silently glibc's).
+// Using-declarations in this namespace hide the global ones: what a user writes for the same.
+using cxform::abs;
+using cxform::acos;
+using cxform::asin;
+using cxform::atan;
+using cxform::atan2;
+using cxform::ceil;
+using cxform::copysign;
+using cxform::cos;
+using cxform::floor;
+using cxform::fmod;
+using cxform::frexp;
+using cxform::ldexp;
+using cxform::remainder;
+using cxform::round;
+using cxform::signbit;
+using cxform::sin;
+using cxform::sqrt;
+using cxform::tan;
+using cxform::trunc;
 
 template <class T>
 constexpr bool is_neg_zero(T x) { return x == T(0) && signbit(x); }

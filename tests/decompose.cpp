@@ -70,5 +70,5 @@ TEST_CASE("Gram-Schmidt and the iterative form give rotations near the input", "
         REQUIRE(within_abs(g, r, 1e-5));
         REQUIRE(within_abs(it, r, 1e-5));
     }
-    CHECK(cxform_test::dies([] { (void)gram_schmidt(mat3d{{{opaque(1.0), 2, 3}, {2, 4, 6}, {0, 0, 1}}}); }));
+    CHECK(cxform_test::violates_precondition([] { (void)gram_schmidt(mat3d{{{opaque(1.0), 2, 3}, {2, 4, 6}, {0, 0, 1}}}); }));
 }

@@ -82,13 +82,13 @@ TEST_CASE("look-at: orthonormal, eye to the origin, target on the view axis", "[
 
 TEST_CASE("bad view volumes and cameras: checked preconditions", "[perspective]") {
     using namespace cxform::literals;
-    CHECK(cxform_test::dies([] { (void)perspective(60_deg, 1.0, opaque(0.0), 10.0); }));
-    CHECK(cxform_test::dies([] { (void)perspective(60_deg, opaque(0.0), 1.0, 10.0); }));
-    CHECK(cxform_test::dies([] { (void)perspective(60_deg, 1.0, 1.0, opaque(1.0)); }));
-    CHECK(cxform_test::dies([] {
+    CHECK(cxform_test::violates_precondition([] { (void)perspective(60_deg, 1.0, opaque(0.0), 10.0); }));
+    CHECK(cxform_test::violates_precondition([] { (void)perspective(60_deg, opaque(0.0), 1.0, 10.0); }));
+    CHECK(cxform_test::violates_precondition([] { (void)perspective(60_deg, 1.0, 1.0, opaque(1.0)); }));
+    CHECK(cxform_test::violates_precondition([] {
         (void)look_at_rh(vec3d{opaque(1.0), 2, 3}, vec3d{1, 2, 3}, vec3d{0, 1, 0});
     }));
-    CHECK(cxform_test::dies([] {
+    CHECK(cxform_test::violates_precondition([] {
         (void)look_at_lh(vec3d{0, 0, 0}, vec3d{0, opaque(3.0), 0}, vec3d{0, 1, 0});
     }));
     CHECK(!try_perspective(60_deg, 1.0, opaque(-1.0), 10.0).has_value());

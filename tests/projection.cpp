@@ -15,6 +15,7 @@
 
 using namespace cxform;
 using cxform_test::dies;
+using cxform_test::violates_precondition;
 using cxform_test::max_error_eps;
 using cxform_test::opaque;
 using cxform_test::random_unit;
@@ -62,5 +63,5 @@ TEST_CASE("cardinal projections and bad normals at run time", "[projection]") {
     const auto h = try_projection(vec3d{opaque(1e300), 0.0, 0.0});
     REQUIRE(h.has_value());
     CHECK(*h == projection_yz());
-    CHECK(dies([] { (void)opaque(projection(vec3d{opaque(1.0), opaque(1.0), 0.0})[0][0]); }));
+    CHECK(violates_precondition([] { (void)opaque(projection(vec3d{opaque(1.0), opaque(1.0), 0.0})[0][0]); }));
 }

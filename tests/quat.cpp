@@ -193,7 +193,12 @@ TEST_CASE("log, exp, pow round trips", "[quat]") {
     std::uniform_real_distribution<double> td(-2.0, 2.0);
     for (int i = 0; i < 5000; ++i) {
         const auto q = random_quat<double>(rng);
-        REQUIRE(qdist(exp(log(q)), quat<long double>{q.w, q.x, q.y, q.z}) <= 4);
+        // Bound from the error analysis, not from a sample: |v| = sqrt(x² + y² + z²) is within
+        // 2 ε relative; θ = atan2(|v|, w) within 1 ulp plus w |v| · 2 ε <= ε from |v| (w |v| <= 1/2),
+        // so |Δθ| <= (π/2 + 1) ε; exp's cos θ adds 1/2 ulp and sin θ · v/|v| another 3 ε of
+        // rounding: every component within 6 ε. (4 held on libstdc++'s draws; libc++'s
+        // distributions draw other inputs, one at 4.5 ε.)
+        REQUIRE(qdist(exp(log(q)), quat<long double>{q.w, q.x, q.y, q.z}) <= 6);
         REQUIRE(qdist(pow(q, opaque(1.0)), quat<long double>{q.w, q.x, q.y, q.z}) <= 4);
         const double t = td(rng);
         REQUIRE(same_rotation(pow(q, t), exp(log(q) * t), 16 * std::numeric_limits<double>::epsilon()));
@@ -204,10 +209,10 @@ TEST_CASE("log, exp, pow round trips", "[quat]") {
 
 TEST_CASE("bad input: checked preconditions and try_ forms", "[quat]") {
     const quatd bad{opaque(1.0), opaque(1.0), opaque(0.0), opaque(0.0)};
-    CHECK(cxform_test::dies([&] { (void)to_matrix(bad); }));
-    CHECK(cxform_test::dies([&] { (void)slerp(bad, quat_identity<double>(), 0.5); }));
-    CHECK(cxform_test::dies([&] { (void)to_quat(mat3d{{{opaque(2.0), 0, 0}, {0, 1, 0}, {0, 0, 1}}}); }));
-    CHECK(cxform_test::dies([&] { (void)inverse(quatd{opaque(0.0), 0, 0, 0}); }));
+    CHECK(cxform_test::violates_precondition([&] { (void)to_matrix(bad); }));
+    CHECK(cxform_test::violates_precondition([&] { (void)slerp(bad, quat_identity<double>(), 0.5); }));
+    CHECK(cxform_test::violates_precondition([&] { (void)to_quat(mat3d{{{opaque(2.0), 0, 0}, {0, 1, 0}, {0, 0, 1}}}); }));
+    CHECK(cxform_test::violates_precondition([&] { (void)inverse(quatd{opaque(0.0), 0, 0, 0}); }));
     CHECK(!try_to_matrix(quatd{opaque(std::numeric_limits<double>::quiet_NaN()), 0, 0, 0}).has_value());
     CHECK(try_to_matrix(bad).has_value());
     CHECK(!try_to_quat(mat3d{{{opaque(1.0), 0, 0}, {0, 1, 0}, {0, 0, -1}}}).has_value());

@@ -15,6 +15,7 @@
 
 using namespace cxform;
 using cxform_test::dies;
+using cxform_test::violates_precondition;
 using cxform_test::max_error_eps;
 using cxform_test::opaque;
 using cxform_test::random_unit;
@@ -64,5 +65,5 @@ TEST_CASE("cardinal reflections and bad normals at run time", "[reflection]") {
     const auto r = try_reflection(vec3d{opaque(3.0), 0.0, opaque(4.0)});
     REQUIRE(r.has_value());
     CHECK(within_abs(*r, reflection(vec3d{0.6, 0.0, 0.8}), 2e-16));
-    CHECK(dies([] { (void)opaque(reflection(vec2f{opaque(0.5f), 0.5f})[0][0]); }));
+    CHECK(violates_precondition([] { (void)opaque(reflection(vec2f{opaque(0.5f), 0.5f})[0][0]); }));
 }

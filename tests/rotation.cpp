@@ -19,6 +19,7 @@
 using namespace cxform;
 using namespace cxform::literals;
 using cxform_test::dies;
+using cxform_test::violates_precondition;
 using cxform_test::max_error_eps;
 using cxform_test::opaque;
 using cxform_test::random_unit;
@@ -35,7 +36,9 @@ mat<long double, 3, 3> reference_rotation(const vec<T, 3>& nt, long double theta
              {x * z * t + y * s, y * z * t - x * s, z * z * t + c}}};
 }
 
-constexpr long double pi_l = std::numbers::pi_v<long double>;
+// π to 36 digits, rounded by the compiler to long double (libc++ 14's std::numbers::pi_v<long
+// double> is only the double value 3.141592653589793116: a reference 2 ε off in degrees).
+constexpr long double pi_l = 3.14159265358979323846264338327950288L;
 
 // Error analysis (rotation.hpp): with sin/cos within 1 ulp, each entry of R(n, θ) is within 4 ε
 // of the exact matrix for the given n. Products of two such matrices: each entry within
@@ -108,8 +111,8 @@ TEST_CASE("cardinal rotations at run time: the book's matrices, exact quarter tu
 
 TEST_CASE("bad input: non-unit axis traps, try_rotation rejects, NaN angles give NaN", "[rotation]") {
     const vec3d bad{opaque(1.0), opaque(1.0), 0.0};
-    CHECK(dies([&] { (void)opaque(rotation(bad, 30_deg)[0][0]); }));
-    CHECK(dies([&] { (void)opaque(rotate(vec3d{1, 0, 0}, bad, 30_deg)[0]); }));
+    CHECK(violates_precondition([&] { (void)opaque(rotation(bad, 30_deg)[0][0]); }));
+    CHECK(violates_precondition([&] { (void)opaque(rotate(vec3d{1, 0, 0}, bad, 30_deg)[0]); }));
     CHECK_FALSE(dies([&] { (void)opaque(rotation(vec3d{opaque(0.6), 0.0, 0.8}, 30_deg)[0][0]); }));
     const double inf = std::numeric_limits<double>::infinity();
     const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -15,6 +15,7 @@
 
 using namespace cxform;
 using cxform_test::dies;
+using cxform_test::violates_precondition;
 using cxform_test::max_error_eps;
 using cxform_test::opaque;
 using cxform_test::random_unit;
@@ -98,6 +99,6 @@ TEST_CASE("a non-unit axis is a checked precondition at run time", "[scale]") {
     // The test build has checks on and the default handler (__builtin_trap): the violation must
     // kill the process. Run each in a child process.
     const vec3d bad{opaque(1.0), opaque(1.0), 0.0};
-    CHECK(dies([&] { (void)opaque(scale(bad, 2.0)[0][0]); }));
+    CHECK(violates_precondition([&] { (void)opaque(scale(bad, 2.0)[0][0]); }));
     CHECK_FALSE(dies([&] { (void)opaque(scale(vec3d{opaque(0.6), 0.0, 0.8}, 2.0)[0][0]); }));
 }

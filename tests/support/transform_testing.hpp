@@ -32,6 +32,14 @@ bool dies(F f) {
     return WIFSIGNALED(status);
 }
 
+/// What a violated precondition does in this build: with checks on (the default; the Debug legs)
+/// the default handler traps, so f() dies; with checks off (NDEBUG: the Release leg) nothing is
+/// checked and f() returns with a meaningless result, never crashing. True when f() behaves so.
+template <class F>
+bool violates_precondition(F f) {
+    return dies(f) == (CXFORM_DETAIL_CHECKS != 0);
+}
+
 /// A random unit vector: N Gaussian components (one fresh std::normal_distribution<double> per
 /// call, drawn in component order, each laundered through opaque), normalised by cxform (what a
 /// user would pass); draws again while try_normalize rejects the vector.
