@@ -19,7 +19,10 @@
 #include <malloc.h>
 #endif
 
-#include <cxform/config.hpp>
+// First cxform include of this translation unit: evaluate.hpp defines CXFORM_ASSERT_HANDLER,
+// so cxform::detail::precondition_failed is the same inline function in every unit of the tool
+// (main.cpp used to see cxform's default handler: two definitions of one inline function, ODR).
+#include "evaluate.hpp"
 
 #include "core.hpp"
 #include "expression.hpp"
