@@ -508,6 +508,10 @@ if(CXFORM_BAKE_TINYOBJ_DIR AND NOT CMAKE_CROSSCOMPILING)
     add_executable(cxform_bake_tinyobj_diff tests/unit/tinyobj_diff.cpp)
     target_include_directories(cxform_bake_tinyobj_diff SYSTEM PRIVATE "${CXFORM_BAKE_TINYOBJ_DIR}")
     target_link_libraries(cxform_bake_tinyobj_diff PRIVATE cxform_bake_core)
+    if(CXFORM_SANITIZE)  # cxform_bake_core is instrumented: link the sanitizer runtimes too
+        target_compile_options(cxform_bake_tinyobj_diff PRIVATE ${CXFORM_SANITIZER_FLAGS})
+        target_link_options(cxform_bake_tinyobj_diff PRIVATE ${CXFORM_SANITIZER_FLAGS})
+    endif()
     add_test(NAME bake.unit.same_triangles_as_tinyobjloader
         COMMAND cxform_bake_tinyobj_diff "${inputs}/indexed.obj" "${inputs}/cube.obj"
                 "${CMAKE_CURRENT_SOURCE_DIR}/tests/consumer/project/mesh.obj")
