@@ -2,28 +2,34 @@
 # each "name|flags", built with exactly those flags last on the compile line (cxform's targets add
 # no option; tests/determinism checks compile_commands.json). The flag sets that cannot keep the
 # bits stop with a named error instead (tests/flags).
-set(cxform_determinism_variants "O0|-O0" "O2|-O2" "finite_math_only|-O2 -ffinite-math-only"
-    "rounding_math|-O2 -frounding-math")
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    # Plain -ffp-contract=fast makes Clang fuse across statements disregarding pragmas (its
-    # manual): not supported (docs/determinism.md). Its pragma-honouring spelling is tested.
-    set(cxform_fast_contract "-Xclang -ffp-contract=fast-honor-pragmas")
-    # Clang keeps it out of cxform's float_control(precise) regions.
-    list(APPEND cxform_determinism_variants "unsafe_math|-O2 -funsafe-math-optimizations")
-else()
-    set(cxform_fast_contract "-ffp-contract=fast")
-endif()
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
-    list(APPEND cxform_determinism_variants
-        "haswell_fast|-O2 -march=haswell ${cxform_fast_contract}" "O3_haswell|-O3 -march=haswell")
-    if(NOT CMAKE_CROSSCOMPILING)
-        list(APPEND cxform_determinism_variants "O3_native|-O3 -march=native")
+# CXFORM_FLAG_MATRIX OFF (the Release and libc++ legs, which repeat a compiler another leg
+# already covers) keeps -O0 and -O2 only.
+option(CXFORM_FLAG_MATRIX "Run the determinism suites under every flag set (else -O0 and -O2)" ON)
+set(cxform_determinism_variants "O0|-O0" "O2|-O2")
+if(CXFORM_FLAG_MATRIX)
+    list(APPEND cxform_determinism_variants "finite_math_only|-O2 -ffinite-math-only"
+        "rounding_math|-O2 -frounding-math")
+    if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        # Plain -ffp-contract=fast makes Clang fuse across statements disregarding pragmas (its
+        # manual): not supported (docs/determinism.md). Its pragma-honouring spelling is tested.
+        set(cxform_fast_contract "-Xclang -ffp-contract=fast-honor-pragmas")
+        # Clang keeps it out of cxform's float_control(precise) regions.
+        list(APPEND cxform_determinism_variants "unsafe_math|-O2 -funsafe-math-optimizations")
+    else()
+        set(cxform_fast_contract "-ffp-contract=fast")
     endif()
-elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
-    # FMA is in AArch64's base instruction set (GCC contracts by default).
-    list(APPEND cxform_determinism_variants "fma_fast|-O2 ${cxform_fast_contract}" "O3|-O3")
-else()
-    message(STATUS "cxform: determinism FMA variants skipped: no FMA flag known for ${CMAKE_SYSTEM_PROCESSOR}")
+    if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+        list(APPEND cxform_determinism_variants
+            "haswell_fast|-O2 -march=haswell ${cxform_fast_contract}" "O3_haswell|-O3 -march=haswell")
+        if(NOT CMAKE_CROSSCOMPILING)
+            list(APPEND cxform_determinism_variants "O3_native|-O3 -march=native")
+        endif()
+    elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
+        # FMA is in AArch64's base instruction set (GCC contracts by default).
+        list(APPEND cxform_determinism_variants "fma_fast|-O2 ${cxform_fast_contract}" "O3|-O3")
+    else()
+        message(STATUS "cxform: determinism FMA variants skipped: no FMA flag known for ${CMAKE_SYSTEM_PROCESSOR}")
+    endif()
 endif()
 
 # cxform_add_determinism_variants(<prefix> <source> <define>): one executable and one CTest test
