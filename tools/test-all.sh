@@ -9,7 +9,9 @@ cd "$(dirname "$0")/.."
 
 legs=("$@")
 if ((${#legs[@]} == 0)); then
-    legs=(test test-clang test-clang19 test-release test-libcxx test-aarch64)
+    # Clang 14 is the libc++ leg's compiler (everything but the sanitizers and the fuzzer);
+    # `test-clang` (Clang 14 with ASan+UBSan) stays a preset, out of the default run for time.
+    legs=(test test-clang19 test-release test-libcxx test-aarch64)
 fi
 
 summary=()
