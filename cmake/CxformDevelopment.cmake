@@ -78,6 +78,24 @@ function(cxform_add_static_test file)
     set_tests_properties("static.${arg_NAME}" PROPERTIES LABELS "static")
 endfunction()
 
+# cxform_add_header_tests(<name prefix> [FLAGS <flag>...])
+# One static test `static.<prefix>.<header>` per public header (detail/ excluded): a translation
+# unit that includes the header twice (its guard holds) and nothing else, so every header compiles
+# on its own, with FLAGS.
+function(cxform_add_header_tests prefix)
+    cmake_parse_arguments(arg "" "" "FLAGS" ${ARGN})
+    foreach(header IN LISTS CXFORM_HEADERS)
+        if(header MATCHES "/detail/")
+            continue()
+        endif()
+        string(REGEX REPLACE "^include/" "" rel "${header}")
+        string(MAKE_C_IDENTIFIER "${rel}" id)
+        set(tu "${CMAKE_CURRENT_BINARY_DIR}/${prefix}/${id}.cpp")
+        file(CONFIGURE OUTPUT "${tu}" CONTENT "#include <${rel}>\n#include <${rel}>\nint main() {}\n")
+        cxform_add_static_test("${tu}" NAME "${prefix}.${rel}" FLAGS ${arg_FLAGS})
+    endforeach()
+endfunction()
+
 # cxform_add_compile_fail_test(<file>)
 # <file>'s first line is `// EXPECT: <regex>`. The test `fail.<name>` passes only when compiling
 # <file> fails AND the compiler's diagnostics match <regex>, so a case that fails for another

@@ -11,16 +11,7 @@ foreach(case IN LISTS fail_cases)
 endforeach()
 
 # Every public header compiles on its own.
-foreach(header IN LISTS CXFORM_HEADERS)
-    if(header MATCHES "/detail/")
-        continue()
-    endif()
-    string(REGEX REPLACE "^include/" "" rel "${header}")
-    string(MAKE_C_IDENTIFIER "${rel}" id)
-    set(tu "${CMAKE_CURRENT_BINARY_DIR}/self_contained/${id}.cpp")
-    file(CONFIGURE OUTPUT "${tu}" CONTENT "#include <${rel}>\n#include <${rel}>\nint main() {}\n")
-    cxform_add_static_test("${tu}" NAME "header.${rel}")
-endforeach()
+cxform_add_header_tests(header)
 
 # Header hygiene cases (min/max macros, strict warnings, using namespace cxform with <cmath>).
 add_subdirectory(hygiene)

@@ -16,16 +16,7 @@ endforeach()
 cxform_add_static_test("${CMAKE_CURRENT_SOURCE_DIR}/strict_warnings.cpp" NAME hygiene.strict_warnings
     FLAGS ${strict_flags})
 # ... and every public header on its own.
-foreach(header IN LISTS CXFORM_HEADERS)
-    if(header MATCHES "/detail/")
-        continue()
-    endif()
-    string(REGEX REPLACE "^include/" "" rel "${header}")
-    string(MAKE_C_IDENTIFIER "${rel}" id)
-    set(tu "${CMAKE_CURRENT_BINARY_DIR}/strict/${id}.cpp")
-    file(CONFIGURE OUTPUT "${tu}" CONTENT "#include <${rel}>\nint main() {}\n")
-    cxform_add_static_test("${tu}" NAME "hygiene.strict.${rel}" FLAGS ${strict_flags})
-endforeach()
+cxform_add_header_tests(hygiene.strict FLAGS ${strict_flags})
 
 # `using namespace cxform;` with and without <cmath>: an unqualified sin(0.5) reaches cxform or is
 # ambiguous, never the C library (-fno-builtin: GCC then does not fold the C library's functions

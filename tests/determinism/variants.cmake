@@ -4,19 +4,22 @@
 # bits stop with a named error instead (tests/flags).
 # CXFORM_FLAG_MATRIX OFF (the Release and libc++ legs, which repeat a compiler another leg
 # already covers) keeps -O0 and -O2 only.
+# Contraction forced: plain -ffp-contract=fast makes Clang fuse across statements disregarding
+# pragmas (its manual): not supported (docs/determinism.md); its pragma-honouring spelling is
+# tested. Also used by the transform and orientation determinism programs.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set(cxform_fast_contract "-Xclang -ffp-contract=fast-honor-pragmas")
+else()
+    set(cxform_fast_contract "-ffp-contract=fast")
+endif()
 option(CXFORM_FLAG_MATRIX "Run the determinism suites under every flag set (else -O0 and -O2)" ON)
 set(cxform_determinism_variants "O0|-O0" "O2|-O2")
 if(CXFORM_FLAG_MATRIX)
     list(APPEND cxform_determinism_variants "finite_math_only|-O2 -ffinite-math-only"
         "rounding_math|-O2 -frounding-math")
     if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-        # Plain -ffp-contract=fast makes Clang fuse across statements disregarding pragmas (its
-        # manual): not supported (docs/determinism.md). Its pragma-honouring spelling is tested.
-        set(cxform_fast_contract "-Xclang -ffp-contract=fast-honor-pragmas")
         # Clang keeps it out of cxform's float_control(precise) regions.
         list(APPEND cxform_determinism_variants "unsafe_math|-O2 -funsafe-math-optimizations")
-    else()
-        set(cxform_fast_contract "-ffp-contract=fast")
     endif()
     if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
         list(APPEND cxform_determinism_variants
@@ -32,31 +35,41 @@ if(CXFORM_FLAG_MATRIX)
     endif()
 endif()
 
-# cxform_add_determinism_variants(<prefix> <source> <define>): one executable and one CTest test
-# `determinism.<prefix><name>` per variant, plus `determinism.<prefix><name>.flags_in_force`
-# proving from compile_commands.json that the variant's flags are on its compile line, unoverridden.
+# cxform_add_determinism_program(<target> <test> <source> <define> <flags> [STEPS]): the
+# executable <target> built from <source> with exactly <flags> last on its compile line (and
+# <define> naming them), the CTest test <test> running it (exit 0 = all bits equal), and
+# <test>.flags_in_force proving from compile_commands.json that every flag is on that line,
+# unoverridden. STEPS raises Clang's constexpr step limit (thousands of values in a few constant
+# expressions; long double costs the most).
+function(cxform_add_determinism_program target test source define flags_text)
+    cmake_parse_arguments(arg "STEPS" "" "" ${ARGN})
+    add_executable(${target} "${source}")
+    target_link_libraries(${target} PRIVATE cxform::cxform cxform_warnings)
+    # After the build type's flags (CMAKE_CXX_FLAGS_<CONFIG>), so they win.
+    target_compile_options(${target} PRIVATE "SHELL:${flags_text}")
+    if(arg_STEPS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        target_compile_options(${target} PRIVATE -fconstexpr-steps=16777216)
+    endif()
+    target_compile_definitions(${target} PRIVATE "${define}=\"${flags_text}\"")
+    add_test(NAME ${test} COMMAND ${target})
+    set_tests_properties(${test} PROPERTIES LABELS "runtime;determinism")
+    separate_arguments(flags UNIX_COMMAND "${flags_text}")
+    list(FILTER flags EXCLUDE REGEX "^-Xclang$")
+    add_test(NAME ${test}.flags_in_force
+        COMMAND "${CMAKE_COMMAND}" "-DDB=${PROJECT_BINARY_DIR}/compile_commands.json"
+                "-DOUTPUT=CMakeFiles/${target}\\.dir/" "-DFLAGS=${flags}"
+                -P "${PROJECT_SOURCE_DIR}/cmake/check_compile_commands.cmake")
+    set_tests_properties(${test}.flags_in_force PROPERTIES LABELS "determinism")
+endfunction()
+
+# cxform_add_determinism_variants(<prefix> <source> <define>): one program (above) per variant,
+# tested as `determinism.<prefix><name>`.
 function(cxform_add_determinism_variants prefix source define)
     foreach(variant IN LISTS cxform_determinism_variants)
         string(REPLACE "|" ";" parts "${variant}")
         list(GET parts 0 name)
         list(GET parts 1 flags_text)
-        set(target cxform_determinism_${prefix}${name})
-        add_executable(${target} "${source}")
-        target_link_libraries(${target} PRIVATE cxform::cxform cxform_warnings)
-        # After the build type's flags (CMAKE_CXX_FLAGS_<CONFIG>), so they win.
-        target_compile_options(${target} PRIVATE "SHELL:${flags_text}")
-        if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-            # Thousands of values in a few constant expressions (long double costs the most).
-            target_compile_options(${target} PRIVATE -fconstexpr-steps=16777216)
-        endif()
-        target_compile_definitions(${target} PRIVATE "${define}=\"${flags_text}\"")
-        add_test(NAME determinism.${prefix}${name} COMMAND ${target})
-        set_tests_properties(determinism.${prefix}${name} PROPERTIES LABELS "runtime;determinism")
-        separate_arguments(flags UNIX_COMMAND "${flags_text}")
-        list(FILTER flags EXCLUDE REGEX "^-Xclang$")
-        add_test(NAME determinism.${prefix}${name}.flags_in_force
-            COMMAND "${CMAKE_COMMAND}" "-DDB=${PROJECT_BINARY_DIR}/compile_commands.json"
-                    "-DOUTPUT=CMakeFiles/${target}\\.dir/" "-DFLAGS=${flags}" -P "${PROJECT_SOURCE_DIR}/cmake/check_compile_commands.cmake")
-        set_tests_properties(determinism.${prefix}${name}.flags_in_force PROPERTIES LABELS "determinism")
+        cxform_add_determinism_program(cxform_determinism_${prefix}${name}
+            determinism.${prefix}${name} "${source}" ${define} "${flags_text}" STEPS)
     endforeach()
 endfunction()

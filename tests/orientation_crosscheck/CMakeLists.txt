@@ -5,20 +5,10 @@
 # tests/eigen_crosscheck (chapter 5), in its own folder so each can change on its own.
 # Compile-time vs run-time bits of the orientation kernels with FMA contraction forced (x86-64:
 # -march=haswell has FMA). Needs neither Eigen nor GLM.
+include(../determinism/variants.cmake)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-    if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-        set(cxform_orientation_contract "-Xclang -ffp-contract=fast-honor-pragmas")
-    else()
-        set(cxform_orientation_contract "-ffp-contract=fast")
-    endif()
-    add_executable(cxform_orientation_determinism orientation_determinism.cpp)
-    target_link_libraries(cxform_orientation_determinism PRIVATE cxform::cxform cxform_warnings)
-    target_compile_options(cxform_orientation_determinism PRIVATE
-        "SHELL:-O2 -march=haswell ${cxform_orientation_contract}")
-    target_compile_definitions(cxform_orientation_determinism PRIVATE
-        "CXFORM_DETERMINISM_FLAGS=\"-O2 -march=haswell ${cxform_orientation_contract}\"")
-    add_test(NAME runtime.orientation_determinism COMMAND cxform_orientation_determinism)
-    set_tests_properties(runtime.orientation_determinism PROPERTIES LABELS "runtime;determinism")
+    cxform_add_determinism_program(cxform_orientation_determinism runtime.orientation_determinism
+        orientation_determinism.cpp CXFORM_DETERMINISM_FLAGS "-O2 -march=haswell ${cxform_fast_contract}")
 endif()
 
 find_package(Eigen3 3.4 CONFIG QUIET)
