@@ -69,20 +69,23 @@ add_custom_target(run_demo
     USES_TERMINAL VERBATIM
     COMMENT "cxform-bake: a rotation, a scale and a translation baked into a C header")
 
-# --- libFuzzer target (Clang only): the parser, the evaluator and the OBJ reader -------------
-# Debian's libFuzzer runtime is built for libstdc++: with -stdlib=libc++ it does not link.
+# --- libFuzzer target (Clang sanitizer builds): the parser, the evaluator, the OBJ and glTF readers
+# Debian's libFuzzer runtime is built for libstdc++: with -stdlib=libc++ it does not link. The
+# fuzzer links the ASan+UBSan-built core, which also gets libFuzzer's coverage instrumentation
+# (-fsanitize=fuzzer-no-link), so each source is compiled once per build (compiling it a second
+# time for the fuzzer cost the Clang leg about 75 CPU-seconds).
 include(CheckCXXSourceCompiles)
 check_cxx_source_compiles("#include <version>\n#ifndef _LIBCPP_VERSION\n#error\n#endif\nint main() {}"
     CXFORM_BAKE_LIBCXX)
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND NOT CXFORM_BAKE_LIBCXX AND NOT CMAKE_CROSSCOMPILING)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND CXFORM_SANITIZE AND NOT CXFORM_BAKE_LIBCXX
+   AND NOT CMAKE_CROSSCOMPILING)
+    foreach(t cxform_bake_core cxform_bake_tinygltf)
+        target_compile_options(${t} PRIVATE -fsanitize=fuzzer-no-link)
+    endforeach()
     set(CXFORM_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
-    add_executable(cxform_bake_fuzz fuzz/fuzz_bake.cpp src/expression.cpp src/obj.cpp src/gltf.cpp src/core.cpp
-                   src/tinygltf.cpp)
-    target_include_directories(cxform_bake_fuzz PRIVATE src)
-    target_include_directories(cxform_bake_fuzz SYSTEM PRIVATE ${cxform_bake_gltf})
-    target_compile_definitions(cxform_bake_fuzz PRIVATE ${cxform_bake_gltf_defs})
-    target_link_libraries(cxform_bake_fuzz PRIVATE cxform::cxform cxform_warnings)
-    target_compile_options(cxform_bake_fuzz PRIVATE ${CXFORM_FUZZ_FLAGS} -g -O1)
+    add_executable(cxform_bake_fuzz fuzz/fuzz_bake.cpp)
+    target_link_libraries(cxform_bake_fuzz PRIVATE cxform_bake_core cxform_warnings)
+    target_compile_options(cxform_bake_fuzz PRIVATE ${CXFORM_FUZZ_FLAGS} -g)
     target_link_options(cxform_bake_fuzz PRIVATE ${CXFORM_FUZZ_FLAGS})
     # A bounded fuzzing session (not part of `ctest`): `cmake --build B --target fuzz_bake`.
     add_custom_target(fuzz_bake
