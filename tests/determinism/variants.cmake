@@ -4,14 +4,10 @@
 # bits stop with a named error instead (tests/flags).
 # CXFORM_FLAG_MATRIX OFF (the Release and libc++ legs, which repeat a compiler another leg
 # already covers) keeps -O0 and -O2 only.
-# Contraction forced: plain -ffp-contract=fast makes Clang fuse across statements disregarding
-# pragmas (its manual): not supported (docs/determinism.md); its pragma-honouring spelling is
-# tested. Also used by the transform and orientation determinism programs.
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    set(cxform_fast_contract "-Xclang -ffp-contract=fast-honor-pragmas")
-else()
-    set(cxform_fast_contract "-ffp-contract=fast")
-endif()
+# Contraction forced: -ffp-contract=fast, on Clang too (where it fuses across statements,
+# disregarding pragmas: CXFORM_MUL pins the products). Also used by the transform and orientation
+# determinism programs.
+set(cxform_fast_contract "-ffp-contract=fast")
 option(CXFORM_FLAG_MATRIX "Run the determinism suites under every flag set (else -O0 and -O2)" ON)
 set(cxform_determinism_variants "O0|-O0" "O2|-O2")
 if(CXFORM_FLAG_MATRIX)

@@ -104,7 +104,7 @@ int main() {
         same(r.det3, c.det3);
         same(r.det4, c.det4);
     }
-    std::printf("core determinism (%s): %zu of %zu values differ\n", CXFORM_FLAGS, mismatches,
+    std::printf("core determinism (%s): %zu of %zu values differ\n", CXFORM_DETERMINISM_FLAGS, mismatches,
                 count * (3 * 3 + 9 * 2 + 4 + 2));
     return mismatches == 0 ? 0 : 1;
 }

@@ -1,7 +1,6 @@
 // Compile-time and run-time bits of the orientation kernels are the same with FMA contraction
-// forced (-O2 -march=haswell -ffp-contract=fast on GCC, fast-honor-pragmas on Clang): 512
-// quaternion pairs through to_matrix, slerp, the product, to_quat(to_matrix(q)) and to_euler,
-// evaluated once in a constant expression and once on laundered (volatile) inputs.
+// forced (-O2 -march=haswell -ffp-contract=fast): 512 quaternion pairs through to_matrix, slerp,
+// the product, to_quat(to_matrix(q)) and to_euler, evaluated once in a constant expression and once on laundered (volatile) inputs.
 #include <cxform/euler.hpp>
 #include <cxform/perspective.hpp>
 #include <cxform/quat.hpp>

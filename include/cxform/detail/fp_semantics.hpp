@@ -27,9 +27,9 @@
 // --- the IEEE region ---------------------------------------------------------------------------
 // Every header that computes is wrapped in CXFORM_FP_BEGIN / CXFORM_FP_END. Clang: precise
 // semantics (no re-association, reciprocal or approximate math) and contraction off for cxform's
-// own expressions, whatever the user's flags; the region survives inlining into user code. (Plain
-// -ffp-contract=fast disregards pragmas by design: not supported on Clang.) GCC has no such
-// region that does not also stop inlining; there CXFORM_MUL does the work.
+// own expressions, whatever the user's flags; the region survives inlining into user code. Plain
+// -ffp-contract=fast disregards pragmas by design (Clang's manual), and GCC has no such region
+// that does not also stop inlining: against contraction, CXFORM_MUL does the work on both.
 #if defined(__clang__)
 #  define CXFORM_FP_BEGIN _Pragma("float_control(precise, on, push)") _Pragma("clang fp contract(off)")
 #  define CXFORM_FP_END _Pragma("float_control(pop)")
@@ -40,44 +40,64 @@
 
 namespace cxform::detail {
 
+/// p itself, held at run time in a floating-point register by an empty asm, so that no
+/// optimiser can fuse the product it came from with the sum it feeds, nor pack it into a vector
+/// operation: neither sees through the asm. float and double only (other types: p unchanged).
+/// Never evaluated in a constant expression (the callers test for that first).
+template <class T>
+[[nodiscard, gnu::always_inline]] inline T pin(T p) noexcept {
+    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+#if defined(__x86_64__) || (defined(__i386__) && defined(__SSE2_MATH__))
+        __asm__("" : "+x"(p));
+#elif defined(__aarch64__)
+        __asm__("" : "+w"(p));
+#elif defined(__riscv) && defined(__riscv_flen) && __riscv_flen >= 64
+        __asm__("" : "+f"(p));
+#endif
+    }
+    return p;
+}
+
 /// a * b, never fused with the addition it feeds, so sums of products give the constant
-/// evaluator's bits at run time (it never fuses). Any scalar type; for float and double on GCC
-/// the product passes __builtin_assoc_barrier and, at run time, an empty asm that pins it to a
-/// floating-point register: GCC 12's SLP vectorizer packs products into vector multiplies and
-/// fuses those into FMAs even through the barrier (measured: 1,822 of 8,448 core values
-/// differed at -O3 -march=haswell), and nothing can be packed or fused across the asm.
+/// evaluator's bits at run time (it never fuses). Any scalar type. At run time the product is
+/// pinned (pin above): on Clang because plain -ffp-contract=fast fuses across statements
+/// whatever the pragmas say (measured: 7 math and 2,497 of 8,448 core values differed), on GCC
+/// because its SLP vectorizer packs products into vector multiplies and fuses those into FMAs
+/// even through __builtin_assoc_barrier (1,822 of 8,448 at -O3 -march=haswell). GCC also gets
+/// the barrier, against re-association.
 template <class T>
 [[nodiscard, gnu::always_inline]] constexpr T mul(const T& a, const T& b) noexcept {
-#if defined(__GNUC__) && !defined(__clang__)
-    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+#if defined(__clang__)
+    return __builtin_is_constant_evaluated() ? a * b : pin(a * b);
+#else
+    if constexpr (std::is_floating_point_v<T>) {
         T p = __builtin_assoc_barrier(a * b);
-        if (!std::is_constant_evaluated()) {
-#  if defined(__x86_64__) || (defined(__i386__) && defined(__SSE2_MATH__))
-            __asm__("" : "+x"(p));
-#  elif defined(__aarch64__)
-            __asm__("" : "+w"(p));
-#  elif defined(__riscv) && defined(__riscv_flen) && __riscv_flen >= 64
-            __asm__("" : "+f"(p));
-#  endif
-        }
+        if (!std::is_constant_evaluated()) p = pin(p);
         return p;
-    } else if constexpr (std::is_floating_point_v<T>) {
-        return __builtin_assoc_barrier(a * b);
     } else {
         return a * b;
     }
-#else
-    return a * b;
 #endif
 }
 
 }  // namespace cxform::detail
 
-/// The contraction-proof product every kernel writes for a product that feeds a sum. On Clang
-/// it is a plain `*` (the IEEE region forbids the fusion, and a constant evaluator step is saved
-/// per product: kernels stay long single expressions); elsewhere detail::mul.
+/// The contraction-proof product every kernel writes for a product that feeds a sum: detail::mul.
+/// On Clang it is spelt out as a conditional expression instead of a call, so that a constant
+/// evaluation spends no step on it (Clang counts one per statement, so two per call): kernels
+/// stay long single expressions. Its operands appear twice in the text, so a chain of nested
+/// products (a Horner polynomial) is written once as EXPR(M, ...) with M(a, b) for each product
+/// and expanded by CXFORM_POLY(EXPR, ...): once with plain products for the constant evaluator
+/// and once with pinned ones for run time, instead of doubling the text at every level.
 #if defined(__clang__)
-#  define CXFORM_MUL(a, b) ((a) * (b))
+#  define CXFORM_MUL(a, b) \
+      (__builtin_is_constant_evaluated() ? (a) * (b) : ::cxform::detail::pin((a) * (b)))
+#  define CXFORM_DETAIL_MUL_CONSTANT(a, b) ((a) * (b))
+#  define CXFORM_DETAIL_MUL_RUN_TIME(a, b) ::cxform::detail::pin((a) * (b))
+#  define CXFORM_POLY(EXPR, ...)                                                     \
+      (__builtin_is_constant_evaluated() ? EXPR(CXFORM_DETAIL_MUL_CONSTANT, __VA_ARGS__) \
+                                         : EXPR(CXFORM_DETAIL_MUL_RUN_TIME, __VA_ARGS__))
 #else
 #  define CXFORM_MUL(a, b) ::cxform::detail::mul(a, b)
+#  define CXFORM_POLY(EXPR, ...) EXPR(CXFORM_MUL, __VA_ARGS__)
 #endif

@@ -31,6 +31,18 @@ struct atan_coefficients {
                        a31 = T(-1) / T(31);
 };
 
+// atan t - t = t^3 (a3 + z (a5 + ...)), z = t^2, x = t, with M the product (CXFORM_POLY).
+#define CXFORM_ATAN_ODD_53(M, K, z, x)                                                          \
+    M(M(x, z), K::a3 + M(z, K::a5 + M(z, K::a7 + M(z, K::a9 + M(z, K::a11 + M(z, K::a13 +      \
+        M(z, K::a15)))))))
+#define CXFORM_ATAN_ODD_64(M, K, z, x)                                                          \
+    M(M(x, z), K::a3 + M(z, K::a5 + M(z, K::a7 + M(z, K::a9 + M(z, K::a11 + M(z, K::a13 +      \
+        M(z, K::a15 + M(z, K::a17))))))))
+#define CXFORM_ATAN_ODD_113(M, K, z, x)                                                         \
+    M(M(x, z), K::a3 + M(z, K::a5 + M(z, K::a7 + M(z, K::a9 + M(z, K::a11 + M(z, K::a13 +      \
+        M(z, K::a15 + M(z, K::a17 + M(z, K::a19 + M(z, K::a21 + M(z, K::a23 + M(z, K::a25 +    \
+        M(z, K::a27 + M(z, K::a29 + M(z, K::a31)))))))))))))))
+
 /// atan(v) for v = v.hi + v.lo in [0, 1 + 2^-50], as hi + lo with error ~2^-(p+10) relative.
 /// atan v = atan c + atan t, c = k/8 nearest v, t = (v - c)/(1 + v c) in double-T, |t| <= 1/16;
 /// atan t by its Taylor series to t^15 (double) / t^17 (x87 long double) / t^31 (binary128):
@@ -51,25 +63,19 @@ constexpr dd<T> atan_core(dd<T> v) noexcept {
     const T z = CXFORM_MUL(t.hi, t.hi);
     T p;
     if constexpr (digits<T> <= 53) {
-        p = CXFORM_MUL(CXFORM_MUL(t.hi, z),
-                       K::a3 + CXFORM_MUL(z, K::a5 + CXFORM_MUL(z, K::a7 + CXFORM_MUL(z, K::a9 +
-                           CXFORM_MUL(z, K::a11 + CXFORM_MUL(z, K::a13 + CXFORM_MUL(z, K::a15)))))));
+        p = CXFORM_POLY(CXFORM_ATAN_ODD_53, K, z, t.hi);
     } else if constexpr (digits<T> <= 64) {
-        p = CXFORM_MUL(CXFORM_MUL(t.hi, z),
-                       K::a3 + CXFORM_MUL(z, K::a5 + CXFORM_MUL(z, K::a7 + CXFORM_MUL(z, K::a9 +
-                           CXFORM_MUL(z, K::a11 + CXFORM_MUL(z, K::a13 + CXFORM_MUL(z, K::a15 +
-                           CXFORM_MUL(z, K::a17))))))));
+        p = CXFORM_POLY(CXFORM_ATAN_ODD_64, K, z, t.hi);
     } else {
-        p = CXFORM_MUL(CXFORM_MUL(t.hi, z),
-                       K::a3 + CXFORM_MUL(z, K::a5 + CXFORM_MUL(z, K::a7 + CXFORM_MUL(z, K::a9 +
-                           CXFORM_MUL(z, K::a11 + CXFORM_MUL(z, K::a13 + CXFORM_MUL(z, K::a15 +
-                           CXFORM_MUL(z, K::a17 + CXFORM_MUL(z, K::a19 + CXFORM_MUL(z, K::a21 +
-                           CXFORM_MUL(z, K::a23 + CXFORM_MUL(z, K::a25 + CXFORM_MUL(z, K::a27 +
-                           CXFORM_MUL(z, K::a29 + CXFORM_MUL(z, K::a31)))))))))))))));
+        p = CXFORM_POLY(CXFORM_ATAN_ODD_113, K, z, t.hi);
     }
     const dd<T> s = two_sum(C::atan_hi[k], t.hi);
     return fast_two_sum(s.hi, s.lo + (C::atan_lo[k] + (t.lo + p)));
 }
+
+#undef CXFORM_ATAN_ODD_53
+#undef CXFORM_ATAN_ODD_64
+#undef CXFORM_ATAN_ODD_113
 
 /// atan(n / d) in [0, pi/2] for n >= 0, d > 0 given as hi + lo, within range for two_prod.
 template <class T>

@@ -41,34 +41,35 @@ struct trig_coefficients {
                        c28 = inv_factorial<T>(28, false), c30 = inv_factorial<T>(30, true);
 };
 
-// Horner tails, z = x^2: sin(x) = x + x^3 (s3 + z SIN_TAIL), cos(x) = 1 - z/2 + z^2 COS_TAIL.
-#define CXFORM_SIN_TAIL_53(K, z)                                                               \
-    (K::s5 + CXFORM_MUL(z, K::s7 + CXFORM_MUL(z, K::s9 + CXFORM_MUL(z, K::s11 +                \
-        CXFORM_MUL(z, K::s13 + CXFORM_MUL(z, K::s15 + CXFORM_MUL(z, K::s17)))))))
-#define CXFORM_SIN_TAIL_64(K, z)                                                               \
-    (K::s5 + CXFORM_MUL(z, K::s7 + CXFORM_MUL(z, K::s9 + CXFORM_MUL(z, K::s11 +                \
-        CXFORM_MUL(z, K::s13 + CXFORM_MUL(z, K::s15 + CXFORM_MUL(z, K::s17 +                   \
-        CXFORM_MUL(z, K::s19 + CXFORM_MUL(z, K::s21)))))))))
-#define CXFORM_SIN_TAIL_113(K, z)                                                              \
-    (K::s5 + CXFORM_MUL(z, K::s7 + CXFORM_MUL(z, K::s9 + CXFORM_MUL(z, K::s11 +                \
-        CXFORM_MUL(z, K::s13 + CXFORM_MUL(z, K::s15 + CXFORM_MUL(z, K::s17 +                   \
-        CXFORM_MUL(z, K::s19 + CXFORM_MUL(z, K::s21 + CXFORM_MUL(z, K::s23 +                   \
-        CXFORM_MUL(z, K::s25 + CXFORM_MUL(z, K::s27 + CXFORM_MUL(z, K::s29 +                   \
-        CXFORM_MUL(z, K::s31))))))))))))))
-#define CXFORM_COS_TAIL_53(K, z)                                                               \
-    (K::c4 + CXFORM_MUL(z, K::c6 + CXFORM_MUL(z, K::c8 + CXFORM_MUL(z, K::c10 +                \
-        CXFORM_MUL(z, K::c12 + CXFORM_MUL(z, K::c14 + CXFORM_MUL(z, K::c16 +                   \
-        CXFORM_MUL(z, K::c18))))))))
-#define CXFORM_COS_TAIL_64(K, z)                                                               \
-    (K::c4 + CXFORM_MUL(z, K::c6 + CXFORM_MUL(z, K::c8 + CXFORM_MUL(z, K::c10 +                \
-        CXFORM_MUL(z, K::c12 + CXFORM_MUL(z, K::c14 + CXFORM_MUL(z, K::c16 +                   \
-        CXFORM_MUL(z, K::c18 + CXFORM_MUL(z, K::c20 + CXFORM_MUL(z, K::c22))))))))))
-#define CXFORM_COS_TAIL_113(K, z)                                                              \
-    (K::c4 + CXFORM_MUL(z, K::c6 + CXFORM_MUL(z, K::c8 + CXFORM_MUL(z, K::c10 +                \
-        CXFORM_MUL(z, K::c12 + CXFORM_MUL(z, K::c14 + CXFORM_MUL(z, K::c16 +                   \
-        CXFORM_MUL(z, K::c18 + CXFORM_MUL(z, K::c20 + CXFORM_MUL(z, K::c22 +                   \
-        CXFORM_MUL(z, K::c24 + CXFORM_MUL(z, K::c26 + CXFORM_MUL(z, K::c28 +                   \
-        CXFORM_MUL(z, K::c30))))))))))))))
+// Horner tails, z = x^2, with M the product (CXFORM_POLY):
+// sin(x) = x + x^3 (s3 + z SIN_TAIL), cos(x) = 1 - z/2 + z^2 COS_TAIL.
+#define CXFORM_SIN_TAIL_53(M, K, z)                                                                \
+    (K::s5 + M(z, K::s7 + M(z, K::s9 + M(z, K::s11 +                                               \
+        M(z, K::s13 + M(z, K::s15 + M(z, K::s17)))))))
+#define CXFORM_SIN_TAIL_64(M, K, z)                                                                \
+    (K::s5 + M(z, K::s7 + M(z, K::s9 + M(z, K::s11 +                                               \
+        M(z, K::s13 + M(z, K::s15 + M(z, K::s17 +                                                  \
+        M(z, K::s19 + M(z, K::s21)))))))))
+#define CXFORM_SIN_TAIL_113(M, K, z)                                                               \
+    (K::s5 + M(z, K::s7 + M(z, K::s9 + M(z, K::s11 +                                               \
+        M(z, K::s13 + M(z, K::s15 + M(z, K::s17 +                                                  \
+        M(z, K::s19 + M(z, K::s21 + M(z, K::s23 +                                                  \
+        M(z, K::s25 + M(z, K::s27 + M(z, K::s29 +                                                  \
+        M(z, K::s31))))))))))))))
+#define CXFORM_COS_TAIL_53(M, K, z)                                                                \
+    (K::c4 + M(z, K::c6 + M(z, K::c8 + M(z, K::c10 +                                               \
+        M(z, K::c12 + M(z, K::c14 + M(z, K::c16 +                                                  \
+        M(z, K::c18))))))))
+#define CXFORM_COS_TAIL_64(M, K, z)                                                                \
+    (K::c4 + M(z, K::c6 + M(z, K::c8 + M(z, K::c10 +                                               \
+        M(z, K::c12 + M(z, K::c14 + M(z, K::c16 +                                                  \
+        M(z, K::c18 + M(z, K::c20 + M(z, K::c22))))))))))
+#define CXFORM_COS_TAIL_113(M, K, z)                                                               \
+    (K::c4 + M(z, K::c6 + M(z, K::c8 + M(z, K::c10 +                                               \
+        M(z, K::c12 + M(z, K::c14 + M(z, K::c16 +                                                  \
+        M(z, K::c18 + M(z, K::c20 + M(z, K::c22 +                                                  \
+        M(z, K::c24 + M(z, K::c26 + M(z, K::c28 +                                                  \
+        M(z, K::c30))))))))))))))
 
 /// -1/6 = s3 + s3_lo (s3_lo exact to 2^-2p), and s3 split in halves for exact products.
 template <class T>
@@ -99,9 +100,9 @@ constexpr dd<T> sin_kernel(T x, T y) noexcept {
     const T vl = ((((CXFORM_MUL(zh, xh) - v) + CXFORM_MUL(zh, xl)) + CXFORM_MUL(zlo, xh)) +
                   CXFORM_MUL(zlo, xl)) + CXFORM_MUL(zl, x),
             tv = CXFORM_MUL(L::splitter, v), p = CXFORM_MUL(v, L::s3);
-    const T vh = tv - (tv - v), tail = digits<T> <= 53 ? CXFORM_SIN_TAIL_53(K, z)
-                                     : digits<T> <= 64 ? CXFORM_SIN_TAIL_64(K, z)
-                                                       : CXFORM_SIN_TAIL_113(K, z);
+    const T vh = tv - (tv - v), tail = digits<T> <= 53 ? CXFORM_POLY(CXFORM_SIN_TAIL_53, K, z)
+                                     : digits<T> <= 64 ? CXFORM_POLY(CXFORM_SIN_TAIL_64, K, z)
+                                                       : CXFORM_POLY(CXFORM_SIN_TAIL_113, K, z);
     const T vlo = v - vh, s = x + p;
     const T pl = (((CXFORM_MUL(vh, L::s3_h) - p) + CXFORM_MUL(vh, L::s3_l)) +
                   CXFORM_MUL(vlo, L::s3_h)) + CXFORM_MUL(vlo, L::s3_l);
@@ -118,9 +119,9 @@ constexpr dd<T> cos_kernel(T x, T y) noexcept {
     const T t = CXFORM_MUL(splitter, x), z = CXFORM_MUL(x, x);
     const T xh = t - (t - x), hz = T(0.5) * z;
     const T xl = x - xh, w = T(1) - hz,
-            tail = digits<T> <= 53 ? CXFORM_COS_TAIL_53(K, z)
-                 : digits<T> <= 64 ? CXFORM_COS_TAIL_64(K, z)
-                                   : CXFORM_COS_TAIL_113(K, z);
+            tail = digits<T> <= 53 ? CXFORM_POLY(CXFORM_COS_TAIL_53, K, z)
+                 : digits<T> <= 64 ? CXFORM_POLY(CXFORM_COS_TAIL_64, K, z)
+                                   : CXFORM_POLY(CXFORM_COS_TAIL_113, K, z);
     const T zl = ((CXFORM_MUL(xh, xh) - z) + CXFORM_MUL(T(2) * xh, xl)) + CXFORM_MUL(xl, xl);
     return {w, (((T(1) - w) - hz) - T(0.5) * zl) +
                    (CXFORM_MUL(CXFORM_MUL(z, z), tail) - CXFORM_MUL(x, y))};
