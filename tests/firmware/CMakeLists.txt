@@ -44,5 +44,9 @@ foreach(cpu IN LISTS cpus)
             "-DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include"
             "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/headers-${cpu}"
             -P "${CMAKE_CURRENT_SOURCE_DIR}/check_headers.cmake")
-    set_tests_properties("firmware.headers.${cpu}" PROPERTIES LABELS "firmware" TIMEOUT 600)
+    # The freestanding header check depends on the headers and arm-none-eabi-g++ only, not on
+    # the host build: the Clang, libc++ and Release test presets exclude its label, so CI runs
+    # it once (in the GCC leg).
+    set_tests_properties("firmware.headers.${cpu}" PROPERTIES LABELS "firmware;firmware-headers"
+        TIMEOUT 600)
 endforeach()
