@@ -71,7 +71,7 @@ done | xargs -0 -n3 -P2 bash -c 'cell "$@"' _
 header="| flag set |"
 rule="|---|"
 for cxx in "${compilers[@]}"; do
-    for target in x86-64 aarch64; do header+=" $("${cxx}" -dumpversion | sed "s/^/${cxx%%++*} /") ${target} |"; rule+="---|"; done
+    for target in x86-64 aarch64; do header+=" ${cxx%%-[0-9]*} $("${cxx}" -dumpversion) ${target} |"; rule+="---|"; done
 done
 echo "${header}"
 echo "${rule}"
