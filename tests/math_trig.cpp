@@ -13,9 +13,11 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <random>
+#include <type_traits>
 
 using cxform_test::opaque;
 
@@ -101,6 +103,28 @@ TEMPLATE_TEST_CASE("math: random sampling, sanity against the C library", "[math
         CHECK(cxform::ulp_distance(cxform::acos(y), std::acos(y)) <= 1);
         CHECK(cxform::ulp_distance(cxform::atan(x), std::atan(x)) <= 1);
     }
+}
+
+// At run time cxform::sqrt is the square-root instruction where the target has one
+// (math/sqrt.hpp), so the software path would otherwise run only in constant evaluation: its
+// core, sqrt_unit on [1, 4), is run here on random inputs against the C library's sqrt (the
+// instruction; IEEE 754 makes both correctly rounded, so the bits must be equal).
+TEMPLATE_TEST_CASE("math: sqrt's software path at run time gives the instruction's bits", "[math]",
+                   float, double) {
+    using T = TestType;
+    using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+    const auto same = [](T m) {
+        return std::bit_cast<U>(cxform::detail::sqrt_unit(opaque(m))) == std::bit_cast<U>(std::sqrt(m));
+    };
+    auto rng = cxform_test::make_rng();
+    std::uniform_real_distribution<T> d(T(1), T(4));
+    int differ = 0;
+    for (int i = 0; i < 200000; ++i) differ += same(d(rng)) ? 0 : 1;
+    CHECK(differ == 0);
+    // Both binade ends and their neighbours.
+    for (const T m : {T(1), std::nextafter(T(1), T(2)), std::nextafter(T(2), T(1)), T(2),
+                      std::nextafter(T(2), T(4)), std::nextafter(T(4), T(1))})
+        CHECK(same(m));
 }
 
 TEST_CASE("math: bit tools at run time agree with the C library exactly", "[math]") {

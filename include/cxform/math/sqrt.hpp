@@ -6,6 +6,7 @@
 #include <bit>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "../scalar.hpp"
 #include "detail/fp.hpp"
@@ -93,14 +94,66 @@ constexpr T sqrt_unit(T m) noexcept {
     return from_u128<T>(R) / one_over_u;
 }
 #undef CXFORM_DETAIL_SQRT_NEWTON
+
+// The target's square-root instruction for T, used at run time where there is one: IEEE 754
+// requires it to be correctly rounded, like sqrt_unit, so both give the same bits. SSE (x86),
+// AArch64, Arm VFP (single: Cortex-M4F; double: VFPv3-D16 and up), RISC-V F/D. Elsewhere
+// (Cortex-M0, soft float, x87 long double) the software path runs at run time too.
+#if defined(__SSE2_MATH__) || defined(__aarch64__) || (defined(__ARM_FP) && (__ARM_FP & 8)) || \
+    (defined(__riscv_fdiv) && defined(__riscv_flen) && __riscv_flen >= 64)
+inline constexpr bool sqrt_instruction_double = true;
+#else
+inline constexpr bool sqrt_instruction_double = false;
+#endif
+#if defined(__SSE_MATH__) || defined(__aarch64__) || (defined(__ARM_FP) && (__ARM_FP & 4)) || \
+    (defined(__riscv_fdiv) && defined(__riscv_flen))
+inline constexpr bool sqrt_instruction_float = true;
+#else
+inline constexpr bool sqrt_instruction_float = false;
+#endif
+template <class T>
+inline constexpr bool has_sqrt_instruction = (std::is_same_v<T, double> && sqrt_instruction_double) ||
+                                             (std::is_same_v<T, float> && sqrt_instruction_float);
+
+/// The instruction, for x > 0 (finite or +inf) only, where it agrees with sqrt_unit bit for bit
+/// (zeros, negatives and NaN keep the software path: their NaN encodings may differ). Arm: an
+/// asm, so that no errno fallback call into a C library is emitted (firmware has none).
+/// Only called where has_sqrt_instruction<T> (other types return x: never reached).
+template <class T>
+[[nodiscard, gnu::always_inline]] inline T sqrt_instruction(T x) noexcept {
+    if constexpr (!has_sqrt_instruction<T>) {
+        return x;
+    } else {
+#if defined(__arm__) && defined(__ARM_FP)
+        T r;
+        if constexpr (std::is_same_v<T, float>) {
+            __asm__("vsqrt.f32 %0, %1" : "=t"(r) : "t"(x));
+        } else {
+            __asm__("vsqrt.f64 %P0, %P1" : "=w"(r) : "w"(x));
+        }
+        return r;
+#else
+        if constexpr (std::is_same_v<T, float>) {
+            return __builtin_sqrtf(x);
+        } else {
+            return __builtin_sqrt(x);
+        }
+#endif
+    }
+}
 }  // namespace detail
 
 /// Square root of x, correctly rounded (round to nearest: at most 0.5 ulp, proved by an exact
 /// integer midpoint test, checked against MPFR). sqrt(±0) = ±0, sqrt(+inf) = +inf,
-/// sqrt(x < 0) = NaN, sqrt(NaN) = NaN. Float is computed in double and rounded once more, which
-/// is still correctly rounded (53 >= 2*24 + 2).
+/// sqrt(x < 0) = NaN, sqrt(NaN) = NaN. At run time the target's square-root instruction where it
+/// has one (the same bits: both are correctly rounded). Otherwise float is computed in double and
+/// rounded once more, which is still correctly rounded (53 >= 2*24 + 2).
 template <ieee_floating T>
 [[nodiscard]] constexpr T sqrt(T x) noexcept {
+    // One statement, and the builtin rather than std::is_constant_evaluated(): a constant
+    // evaluation spends one Clang step here, not five.
+    if (detail::has_sqrt_instruction<T> && !__builtin_is_constant_evaluated() && x > T(0))
+        return detail::sqrt_instruction(x);
     if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
         return static_cast<T>(cxform::sqrt(static_cast<detail::eval_t<T>>(x)));
     } else {
