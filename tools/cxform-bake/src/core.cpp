@@ -14,12 +14,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <list>
+#include <memory>
 #include <type_traits>
 #include <vector>
 
 #include "core.hpp"
 #include "gltf.hpp"
 #include "obj.hpp"
+#include "huge_pages.hpp"
 
 namespace cxform_bake {
 
@@ -251,7 +254,7 @@ void add_part(result<T, typename storage<T, Q>::type>& r, const cxform::affine<T
         return k < lines.size() ? lines[k] : 0;
     };
     std::vector<S> tp, tn;
-    tp.reserve(3 * nv);
+    reserve_huge(tp, 3 * nv);
     for (std::size_t k = 0; k < nv; ++k) {
         const cxform::point<T, 3> p{m.v[3 * k], m.v[3 * k + 1], m.v[3 * k + 2]};
         const auto q = cxform::transform_point(p, transform);
@@ -265,6 +268,7 @@ void add_part(result<T, typename storage<T, Q>::type>& r, const cxform::affine<T
         if (!(cxform::determinant(transform.linear) != T(0)))
             fail_at(file, line_of(m.vn_line, 0), "the transform is singular (e.g. a projection): the mesh's normals have no image");
         const auto nm = cxform::normal_matrix(transform);
+        reserve_huge(tn, 3 * nn);
         tn.resize(3 * nn);
         for (std::size_t k = 0; k < nn; ++k) {
             const std::size_t line = line_of(m.vn_line, k);
@@ -291,11 +295,19 @@ void add_part(result<T, typename storage<T, Q>::type>& r, const cxform::affine<T
     const bool uvs = r.has_uvs;
     const std::size_t n = m.corners.size(), at = r.vertex_count;
     r.vertex_count += n;
+    reserve_huge(r.positions, 3 * r.vertex_count);
     r.positions.resize(3 * r.vertex_count);
-    if (normals) r.normals.resize(3 * r.vertex_count);
-    if (uvs) r.uvs.resize(2 * r.vertex_count);
+    if (normals) {
+        reserve_huge(r.normals, 3 * r.vertex_count);
+        r.normals.resize(3 * r.vertex_count);
+    }
+    if (uvs) {
+        reserve_huge(r.uvs, 2 * r.vertex_count);
+        r.uvs.resize(2 * r.vertex_count);
+    }
     std::vector<S> tuv;
     if (uvs) {
+        reserve_huge(tuv, 2 * nt);
         tuv.resize(2 * nt);
         for (std::size_t k = 0; k < nt; ++k)
             for (std::size_t i = 0; i < 2; ++i) tuv[2 * k + i] = store<T, Q>(m.vt[2 * k + i], axis_names[2][i], &warnings, file, 0);
@@ -321,7 +333,10 @@ void add_part(result<T, typename storage<T, Q>::type>& r, const cxform::affine<T
                 for (std::size_t i = 0; i < 2; ++i) r.in_uvs[2 * o + i] = m.vt[2 * c.vt + i];
         }
     }
-    r.indices.insert(r.indices.end(), m.indices.begin(), m.indices.end());
+    if (r.indices.empty())
+        r.indices = std::move(m.indices);  // the first (or only) part: no copy
+    else
+        r.indices.insert(r.indices.end(), m.indices.begin(), m.indices.end());
 }
 
 // T: the evaluation type (float, double); Q: void for floating output, else the fixed type.
@@ -880,18 +895,36 @@ std::string asm_string(std::string_view s) {
 }
 
 template <class T, class S>
-void render_bin(const options& opt, std::string_view expression, const result<T, S>& r, const std::string& data_path,
-                bake_output& out) {
+void render_bin(const options& opt, std::string_view expression, const std::shared_ptr<const result<T, S>>& owner,
+                const std::string& data_path, bake_output& out) {
+    const result<T, S>& r = *owner;
     const names n = names_of(opt);
     std::string& h = out.header;
     std::string& s = out.assembly;
-    std::string& d = out.data;
-    std::size_t bytes = 16 * sizeof(S);
-    if (r.mesh) {
-        bytes += (r.positions.size() + r.normals.size() + r.uvs.size()) * sizeof(S) + r.indices.size() * 4;
-        if (opt.layout == mesh_layout::interleaved && !r.points) bytes += 0;
-    }
-    d.reserve(bytes);
+    // The .bin's pieces: on a little-endian host each array as it is in r (no copy of tens of MB),
+    // else (and for the interleaved vertices) little-endian bytes made here.
+    struct bin_data {
+        std::shared_ptr<const void> result;
+        std::list<std::string> bytes;
+    };
+    const auto keep = std::make_shared<bin_data>();
+    keep->result = owner;
+    out.data_owner = keep;
+    std::size_t bin_size = 0;
+    auto put_copy = [&](const auto* v, std::size_t count) {
+        std::string& b = keep->bytes.emplace_back();
+        append_bytes(b, v, count);
+        out.data.emplace_back(b);
+        bin_size += b.size();
+    };
+    auto put = [&](const auto* v, std::size_t count) {
+        if constexpr (std::endian::native == std::endian::little) {
+            out.data.emplace_back(reinterpret_cast<const char*>(v), count * sizeof(*v));
+            bin_size += count * sizeof(*v);
+        } else {
+            put_copy(v, count);
+        }
+    };
     // Each symbol: its name, its C declaration, and its byte range in the .bin.
     struct symbol {
         std::string name, decl;
@@ -899,11 +932,11 @@ void render_bin(const options& opt, std::string_view expression, const result<T,
     };
     std::vector<symbol> syms;
     auto add = [&](const std::string& name, const std::string& decl, auto fill) {
-        const std::size_t at = d.size();
+        const std::size_t at = bin_size;
         fill();
-        syms.push_back({name, decl, at, d.size() - at});
+        syms.push_back({name, decl, at, bin_size - at});
     };
-    add(opt.name, "extern const " + n.scalar_c + " " + opt.name + "[4][4];", [&] { append_bytes(d, r.matrix.data(), 16); });
+    add(opt.name, "extern const " + n.scalar_c + " " + opt.name + "[4][4];", [&] { put(r.matrix.data(), 16); });
     h = head_comment(opt, n, expression, r);
     h += "/* Binary data: the symbols below are defined by the assembler file generated with this header\n"
          " * (.incbin of the .bin file, little-endian): add that .S file to the build. */\n";
@@ -936,24 +969,24 @@ void render_bin(const options& opt, std::string_view expression, const result<T,
                         if (r.has_normals) v.insert(v.end(), &r.normals[3 * k], &r.normals[3 * k] + 3);
                         if (r.has_uvs) v.insert(v.end(), &r.uvs[2 * k], &r.uvs[2 * k] + 2);
                     }
-                    append_bytes(d, v.data(), v.size());
+                    put_copy(v.data(), v.size());
                 });
         } else {
             add(opt.name + "_positions", "extern const " + n.scalar_c + " " + opt.name + "_positions[" + rows + "][3];",
-                [&] { append_bytes(d, r.positions.data(), r.positions.size()); });
+                [&] { put(r.positions.data(), r.positions.size()); });
             if (r.has_normals)
                 add(opt.name + "_normals",
                     "extern const " + n.scalar_c + " " + opt.name + "_normals[" +
                         std::to_string(r.points ? r.normal_count : r.vertex_count) + "][3];",
-                    [&] { append_bytes(d, r.normals.data(), r.normals.size()); });
+                    [&] { put(r.normals.data(), r.normals.size()); });
             if (r.has_uvs)
                 add(opt.name + "_uvs", "extern const " + n.scalar_c + " " + opt.name + "_uvs[" + rows + "][2];",
-                    [&] { append_bytes(d, r.uvs.data(), r.uvs.size()); });
+                    [&] { put(r.uvs.data(), r.uvs.size()); });
         }
         if (!r.points)
             add(opt.name + "_indices",
                 "extern const uint32_t " + opt.name + "_indices[" + std::to_string(r.indices.size()) + "];",
-                [&] { append_bytes(d, r.indices.data(), r.indices.size()); });
+                [&] { put(r.indices.data(), r.indices.size()); });
     }
     h += "\n#ifdef __cplusplus\nextern \"C\" {\n#endif\n";
     for (const auto& sym : syms) h += sym.decl + "\n";
@@ -988,11 +1021,13 @@ void render_bin(const options& opt, std::string_view expression, const result<T,
 template <class T, class Q>
 void bake_as(const options& opt, std::string_view expression, const mesh_input* mesh, std::string& warnings,
              const std::string& data_path, bake_output& out) {
-    const auto r = compute<T, Q>(opt, expression, mesh, warnings);
+    using S = typename storage<T, Q>::type;
+    const std::shared_ptr<const result<T, S>> r =
+        std::make_shared<const result<T, S>>(compute<T, Q>(opt, expression, mesh, warnings));
     switch (opt.format) {
-        case output_format::c: out.text = render_c(opt, expression, r); break;
-        case output_format::cpp: out.text = render_cpp(opt, expression, r); break;
-        case output_format::json: out.text = render_json(opt, expression, r); break;
+        case output_format::c: out.text = render_c(opt, expression, *r); break;
+        case output_format::cpp: out.text = render_cpp(opt, expression, *r); break;
+        case output_format::json: out.text = render_json(opt, expression, *r); break;
         case output_format::bin: render_bin(opt, expression, r, data_path, out); break;
     }
 }

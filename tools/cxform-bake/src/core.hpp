@@ -2,8 +2,10 @@
 // Distributed under the Boost Software License, Version 1.0.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace cxform_bake {
 
@@ -36,10 +38,14 @@ struct mesh_input {
 
 /// What a bake produces. Text formats (c, cpp, json) fill `text`; `bin` fills `header` (a C
 /// header declaring the symbols), `assembly` (a .S file that .incbin's the data) and `data`
-/// (the little-endian bytes, written to the .bin file named by `data_path` in the assembly).
+/// (the little-endian bytes, written to the .bin file named by `data_path` in the assembly: the
+/// concatenation of the pieces, which point into `data_owner`, so the big arrays are written
+/// where they were computed instead of being copied into one buffer first).
 struct bake_output {
     std::string text;
-    std::string header, assembly, data;
+    std::string header, assembly;
+    std::vector<std::string_view> data;
+    std::shared_ptr<const void> data_owner;
 };
 
 /// Evaluates `expression`, transforms the mesh if any, and renders the output. Throws

@@ -119,9 +119,10 @@ bool read_expression_file(const std::string& file, std::string& out) {
     return ok;
 }
 
-// Writes `text` to `path` through a temporary file renamed into place, so a failed or interrupted
-// bake never leaves a truncated output for a build to pick up. Prints the error and returns false.
-bool write_file(const std::string& path, const std::string& text) {
+// Writes `pieces`, one after the other, to `path` through a temporary file renamed into place, so
+// a failed or interrupted bake never leaves a truncated output for a build to pick up. Prints the
+// error and returns false.
+bool write_file(const std::string& path, const std::vector<std::string_view>& pieces) {
     // Only a regular file (or a new one) is replaced through a temporary: /dev/full, a pipe or a
     // terminal is written directly.
     std::error_code ec;
@@ -134,7 +135,9 @@ bool write_file(const std::string& path, const std::string& text) {
         return false;
     }
     errno = 0;
-    const bool wrote = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    bool wrote = true;
+    for (const std::string_view piece : pieces)
+        if (!(wrote = std::fwrite(piece.data(), 1, piece.size(), f) == piece.size())) break;
     const int werr = errno;
     // Closing flushes the buffer: a full disk (or /dev/full) only shows up there.
     const bool closed = std::fclose(f) == 0;
@@ -151,6 +154,10 @@ bool write_file(const std::string& path, const std::string& text) {
         return false;
     }
     return true;
+}
+
+bool write_file(const std::string& path, const std::string& text) {
+    return write_file(path, std::vector<std::string_view>{text});
 }
 
 bool ends_with(std::string_view s, std::string_view suffix) {

@@ -5,11 +5,18 @@
 
 #include <cerrno>
 #include <algorithm>
+#include <array>
+#include <cfloat>
 #include <cstring>
 #include <memory>
 
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/stat.h>
+#endif
+
 #include "evaluate.hpp"  // parse_number (before any cxform header: it sets CXFORM_ASSERT_HANDLER)
 #include "expression.hpp"
+#include "huge_pages.hpp"
 
 namespace cxform_bake {
 
@@ -30,6 +37,18 @@ std::size_t file_source::read(char* buf, std::size_t n) {
     return k;
 }
 
+std::size_t file_source::size_hint() const {
+#if defined(__unix__) || defined(__APPLE__)
+    struct stat st {};
+    if (fstat(fileno(f_), &st) != 0 || !S_ISREG(st.st_mode)) return 0;
+    const long at = std::ftell(f_);
+    if (at < 0 || st.st_size < at) return 0;
+    return static_cast<std::size_t>(st.st_size - at);
+#else
+    return 0;
+#endif
+}
+
 namespace {
 
 [[noreturn]] void fail(const std::string& file, std::size_t line, const std::string& msg) {
@@ -41,6 +60,60 @@ namespace {
 
 constexpr bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
+/// What each byte is to the line scan: part of a field, a separator, a refused control byte, or
+/// the start of a comment.
+enum : unsigned char { byte_text, byte_space, byte_control, byte_hash };
+constexpr std::array<unsigned char, 256> byte_classes = [] {
+    std::array<unsigned char, 256> t{};
+    for (std::size_t i = 0; i < 256; ++i) {
+        const char c = static_cast<char>(static_cast<unsigned char>(i));
+        t[i] = is_space(c) ? byte_space : (i < 0x20 || i == 0x7f) ? byte_control : i == '#' ? byte_hash : byte_text;
+    }
+    return t;
+}();
+
+/// The common spelling of an OBJ number, [-]digits[.digits] with few digits, read exactly: the
+/// digits as an integer and the power of ten are both exact in T, so one IEEE division gives the
+/// correctly rounded value (Clinger's fast path), the same bits as from_chars. False for any other
+/// text, which parse_number then reads (or rejects).
+template <class T>
+bool quick_number(std::string_view t, T& x) {
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+    static constexpr bool is_float = sizeof(T) == sizeof(float);
+    static constexpr std::uint64_t max_digits = is_float ? (1u << 24) : (1ull << 53);  // exact in T
+    static constexpr T pow10[] = {T(1e0),  T(1e1),  T(1e2),  T(1e3),  T(1e4),  T(1e5),  T(1e6),  T(1e7),
+                                  T(1e8),  T(1e9),  T(1e10), T(1e11), T(1e12), T(1e13), T(1e14), T(1e15),
+                                  T(1e16), T(1e17), T(1e18), T(1e19), T(1e20), T(1e21), T(1e22)};
+    static constexpr std::size_t max_scale = is_float ? 10 : 22;  // 10^k exact in T
+    const char* p = t.data();
+    const char* const e = p + t.size();
+    const bool neg = p != e && *p == '-';
+    if (neg) ++p;
+    std::uint64_t m = 0;
+    std::size_t n = 0, scale = 0;
+    const char* const int_start = p;
+    for (; p != e && static_cast<unsigned char>(*p - '0') < 10; ++p, ++n)
+        m = m * 10 + static_cast<std::uint64_t>(*p - '0');
+    if (p == int_start || n > 19) return false;
+    if (p != e) {
+        if (*p != '.') return false;
+        const char* const frac_start = ++p;
+        for (; p != e && static_cast<unsigned char>(*p - '0') < 10; ++p, ++n)
+            m = m * 10 + static_cast<std::uint64_t>(*p - '0');
+        scale = static_cast<std::size_t>(p - frac_start);
+        if (scale == 0 || p != e || n > 19) return false;
+    }
+    if (m > max_digits || scale > max_scale) return false;
+    const T v = static_cast<T>(m) / pow10[scale];
+    x = neg ? -v : v;
+    return true;
+#else
+    (void)t;
+    (void)x;
+    return false;
+#endif
+}
+
 /// The fields of one statement, split in place (no allocation).
 struct fields {
     static constexpr std::size_t max = 64;  // no statement we read has more fields
@@ -48,24 +121,6 @@ struct fields {
     std::size_t n = 0;
     bool more = false;  // the line had more than `max` fields
 };
-
-void split(std::string_view s, fields& out) {
-    out.n = 0;
-    out.more = false;
-    std::size_t i = 0;
-    while (i < s.size()) {
-        while (i < s.size() && is_space(s[i])) ++i;
-        const std::size_t b = i;
-        while (i < s.size() && !is_space(s[i])) ++i;
-        if (i > b) {
-            if (out.n == fields::max) {
-                out.more = true;
-                return;
-            }
-            out.f[out.n++] = s.substr(b, i - b);
-        }
-    }
-}
 
 bool looks_numeric(std::string_view t) {
     // Decimal numbers only: digits, sign, point, exponent. Rejects nan/inf spellings and hex with
@@ -85,31 +140,40 @@ bool looks_numeric(std::string_view t) {
 template <class Corner>
 class corner_map {
 public:
+    /// Positions 0 .. nv - 1 may be looked up.
+    void positions(std::size_t nv) {
+        if (by_v_.size() < nv) {
+            reserve_huge(by_v_, nv);
+            by_v_.resize(nv, npos);
+        }
+    }
     std::uint32_t find_or_add(const Corner& c, std::vector<Corner>& corners) {
         // Most meshes pair each position with one (uv, normal): the vertex first made of a
         // position is looked up directly, and only the others go through the hash table.
-        if (c.v >= by_v_.size()) by_v_.resize(std::max<std::size_t>(c.v + 1, by_v_.size() * 2), npos);
-        const std::uint32_t first = by_v_[c.v];
-        if (first != npos) {
-            const Corner& o = corners[first];
-            if (o.vt == c.vt && o.vn == c.vn) return first;
+        std::uint32_t& first = by_v_[c.v];
+        if (first == npos) {
+            first = static_cast<std::uint32_t>(corners.size());
+            corners.push_back(c);
+            return first;
         }
-        const std::uint32_t id = find_or_add_hashed(c, corners);
-        if (first == npos) by_v_[c.v] = id;
-        return id;
+        const Corner& o = corners[first];
+        if (o.vt == c.vt && o.vn == c.vn) return first;
+        return find_or_add_hashed(c, corners);
     }
 
 private:
     static constexpr std::uint32_t npos = 0xffffffffu;
+    // The table holds the vertices that are not the first of their position (those are in by_v_).
     std::uint32_t find_or_add_hashed(const Corner& c, std::vector<Corner>& corners) {
-        if ((corners.size() + 1) * 2 > slots_.size()) grow(corners);
+        if ((count_ + 1) * 2 > slots_.size()) grow(corners);
         const std::size_t mask = slots_.size() - 1;
         for (std::size_t i = hash(c) & mask;; i = (i + 1) & mask) {
             const std::uint32_t s = slots_[i];
             if (s == 0) {
                 corners.push_back(c);
                 slots_[i] = static_cast<std::uint32_t>(corners.size());
-                return s + static_cast<std::uint32_t>(corners.size()) - 1;
+                ++count_;
+                return static_cast<std::uint32_t>(corners.size()) - 1;
             }
             const Corner& o = corners[s - 1];
             if (o.v == c.v && o.vt == c.vt && o.vn == c.vn) return s - 1;
@@ -125,40 +189,55 @@ private:
     void grow(const std::vector<Corner>& corners) {
         std::vector<std::uint32_t> s(slots_.empty() ? 1024 : slots_.size() * 2, 0);
         const std::size_t mask = s.size() - 1;
-        for (std::size_t k = 0; k < corners.size(); ++k) {
-            std::size_t i = hash(corners[k]) & mask;
+        for (const std::uint32_t id : slots_) {
+            if (id == 0) continue;
+            std::size_t i = hash(corners[id - 1]) & mask;
             while (s[i] != 0) i = (i + 1) & mask;
-            s[i] = static_cast<std::uint32_t>(k + 1);
+            s[i] = id;
         }
         slots_.swap(s);
     }
-    std::vector<std::uint32_t> slots_;
+    std::vector<std::uint32_t> slots_;  // vertex number + 1, 0 = empty
+    std::size_t count_ = 0;             // used slots
     std::vector<std::uint32_t> by_v_;
 };
 
 template <class T>
 class reader {
 public:
-    reader(const std::string& file) : file_(file) {}
+    /// `total`: the size of the input if known (0 if not), to size the lists ahead.
+    reader(const std::string& file, std::size_t total) : file_(file), total_(total) {}
 
-    void line(std::string_view s, std::size_t no) {
+    /// `offset`: where the line starts in the input.
+    void line(std::string_view s, std::size_t no, std::size_t offset) {
         line_ = no;
-        // One pass: control bytes are refused, a '#' ends the statement.
-        for (std::size_t i = 0; i < s.size(); ++i) {
-            const auto u = static_cast<unsigned char>(s[i]);
-            if (u < 0x20 || u == 0x7f) {
-                if (!is_space(s[i])) fail(file_, no, "control byte " + std::to_string(u) + " (not a text OBJ file?)");
-            } else if (u == '#') {
-                for (std::size_t j = i + 1; j < s.size(); ++j) {
-                    const auto v = static_cast<unsigned char>(s[j]);
-                    if ((v < 0x20 && !is_space(s[j])) || v == 0x7f)
-                        fail(file_, no, "control byte " + std::to_string(v) + " (not a text OBJ file?)");
-                }
-                s = s.substr(0, i);
-                break;
+        offset_ = offset;
+        // One pass: control bytes are refused, a '#' ends the statement, the rest is split into
+        // fields in place.
+        f_.n = 0;
+        f_.more = false;
+        const char* const b = s.data();
+        const char* e = b + s.size();
+        const char* field = nullptr;  // the start of the current field
+        for (const char* q = b; q != e; ++q) {
+            const unsigned char k = byte_classes[static_cast<unsigned char>(*q)];
+            if (k == byte_text) {
+                if (!field) field = q;
+                continue;
             }
+            if (field) {
+                add_field(field, q);
+                field = nullptr;
+            }
+            if (k == byte_space) continue;
+            if (k == byte_control) control_byte(*q);
+            for (const char* r = q + 1; r != e; ++r)
+                if (byte_classes[static_cast<unsigned char>(*r)] == byte_control) control_byte(*r);
+            e = q;  // '#': the rest is a comment
+            break;
         }
-        split(s, f_);
+        if (field) add_field(field, e);
+        s = std::string_view(b, static_cast<std::size_t>(e - b));
         if (f_.n == 0) return;
         const std::string_view k = f_.f[0];
         if (k == "v") return position();
@@ -176,7 +255,40 @@ public:
     }
 
 private:
+    void add_field(const char* b, const char* e) {
+        if (f_.n == fields::max) {
+            f_.more = true;  // the fields after the first 64 are not kept
+            return;
+        }
+        f_.f[f_.n++] = std::string_view(b, static_cast<std::size_t>(e - b));
+    }
+    [[noreturn]] void control_byte(char c) const {
+        fail(file_, line_, "control byte " + std::to_string(static_cast<unsigned char>(c)) + " (not a text OBJ file?)");
+    }
+
+    // Makes room for `add` more elements of a list whose lines started at input offset `since`:
+    // doubling, or, once a megabyte of such lines has been read from an input of known size, the
+    // size the rest of the input would give at the rate seen so far (address space only: the
+    // pages never written are never touched), so a big mesh grows each list about once.
+    template <class V>
+    void room(V& v, std::size_t add, std::size_t& since) {
+        if (v.capacity() - v.size() >= add) return;
+        if (since == npos_offset) since = offset_;
+        const std::size_t n = v.size() + add;
+        std::size_t cap = std::max(n, 2 * v.capacity());
+        const std::size_t seen = offset_ - since;
+        if (total_ > offset_ && seen >= (std::size_t(1) << 20)) {
+            const double est = static_cast<double>(n) * (static_cast<double>(total_ - since) / static_cast<double>(seen)) * 1.05;
+            if (est > static_cast<double>(cap) && est < static_cast<double>(v.max_size()))
+                cap = static_cast<std::size_t>(est);
+        }
+        v.reserve(cap);
+        prefer_huge_pages(v.data(), v.capacity() * sizeof(*v.data()));
+    }
+
     T number(std::string_view t) {
+        T x;
+        if (quick_number(t, x)) return x;
         try {
             return parse_number<T>(t, 0);
         } catch (const input_error& e) {
@@ -202,6 +314,7 @@ private:
         need("v", 3, 7);
         const std::size_t got = f_.n - 1;
         if (got == 3 || got == 4 || got == 6 || got == 7) {
+            room(m_.v, 3, v_since_);
             for (std::size_t i = 0; i < 3; ++i) m_.v.push_back(number(f_.f[1 + i]));
             for (std::size_t i = 4; i <= got; ++i) (void)number(f_.f[i]);
             if (got == 4 || got == 7) {
@@ -221,15 +334,19 @@ private:
         } else {
             fail(file_, line_, "'v' takes x y z [w] or x y z r g b, found " + std::to_string(got) + " values");
         }
+        room(m_.v_line, 1, v_since_);
         m_.v_line.push_back(line32());
     }
     void normal() {
         need("vn", 3, 3);
+        room(m_.vn, 3, vn_since_);
+        room(m_.vn_line, 1, vn_since_);
         for (std::size_t i = 0; i < 3; ++i) m_.vn.push_back(number(f_.f[1 + i]));
         m_.vn_line.push_back(line32());
     }
     void uv() {
         need("vt", 1, 3);  // u [v [w]]: w (3D textures) is not baked
+        room(m_.vt, 2, vt_since_);
         m_.vt.push_back(number(f_.f[1]));
         m_.vt.push_back(f_.n > 2 ? number(f_.f[2]) : T(0));
         if (f_.n > 3) (void)number(f_.f[3]);
@@ -259,6 +376,42 @@ private:
         return static_cast<std::uint32_t>(neg ? count - x : x - 1);
     }
 
+    // A plain positive index in 1 .. count: into x (0-based), p past it. False for anything else.
+    static bool quick_index(const char*& p, const char* e, std::size_t count, std::uint32_t& x) {
+        const char* const b = p;
+        std::uint64_t v = 0;
+        for (; p != e && static_cast<unsigned char>(*p - '0') < 10; ++p) {
+            if (p - b == 10) return false;
+            v = v * 10 + static_cast<std::uint64_t>(*p - '0');
+        }
+        if (p == b || v == 0 || v > count || v > 0xffffffffull) return false;
+        x = static_cast<std::uint32_t>(v - 1);
+        return true;
+    }
+    // The common corner: v, v/vt, v//vn or v/vt/vn with plain indices in range, in the form of the
+    // first face. False (k unspecified) for anything else, which the general path reads or rejects.
+    bool quick_corner(std::string_view t, std::size_t nv, std::size_t nt, std::size_t nn,
+                      typename obj_mesh<T>::corner& k) const {
+        const char* p = t.data();
+        const char* const e = p + t.size();
+        if (!quick_index(p, e, nv, k.v)) return false;
+        bool has_t = false, has_n = false;
+        k.vt = k.vn = obj_mesh<T>::npos;
+        if (p != e) {
+            if (*p++ != '/') return false;
+            if (p != e && *p != '/') {
+                if (!quick_index(p, e, nt, k.vt)) return false;
+                has_t = true;
+            }
+            if (p != e) {
+                if (*p++ != '/' || !quick_index(p, e, nn, k.vn)) return false;
+                has_n = true;
+            }
+            if (!has_t && !has_n) return false;  // "v/": the general path
+        }
+        return p == e && has_t == m_.has_uvs && has_n == m_.has_normals;
+    }
+
     void face() {
         const std::size_t n = f_.n - 1;
         if (n < 3)
@@ -266,9 +419,19 @@ private:
                                    (n == 0 ? " (truncated file?)" : ""));
         if (f_.more) fail(file_, line_, "'f' has more than 63 corners");
         const std::size_t nv = m_.v.size() / 3, nt = m_.vt.size() / 2, nn = m_.vn.size() / 3;
+        room(m_.corners, n, f_since_);
+        room(m_.indices, 3 * (n - 2), f_since_);
+        map_.positions(nv);
         std::uint32_t ids[fields::max];
         for (std::size_t c = 0; c < n; ++c) {
             const std::string_view t = f_.f[1 + c];
+            if (m_.faces != 0 || c != 0) {
+                typename obj_mesh<T>::corner k;
+                if (quick_corner(t, nv, nt, nn, k)) {
+                    ids[c] = map_.find_or_add(k, m_.corners);
+                    continue;
+                }
+            }
             // v, v/vt, v//vn or v/vt/vn
             const std::size_t s1 = t.find('/');
             const std::size_t s2 = s1 == std::string_view::npos ? s1 : t.find('/', s1 + 1);
@@ -344,7 +507,10 @@ private:
         m_.groups.push_back({std::string(name), m_.indices.size(), 0});
     }
 
+    static constexpr std::size_t npos_offset = ~std::size_t(0);
     const std::string& file_;
+    std::size_t total_ = 0, offset_ = 0;
+    std::size_t v_since_ = npos_offset, vn_since_ = npos_offset, vt_since_ = npos_offset, f_since_ = npos_offset;
     std::size_t line_ = 0, form_line_ = 0;
     bool named_groups_ = false;
     fields f_;
@@ -356,12 +522,12 @@ private:
 
 template <class T>
 obj_mesh<T> read_obj(byte_source& in, const std::string& file) {
-    reader<T> r(file);
+    reader<T> r(file, in.size_hint());
     // A fixed buffer: lines are at most obj_max_line bytes, so a chunk plus the carried-over
     // part of a line always fits.
     constexpr std::size_t chunk = 1u << 20;
     const std::unique_ptr<char[]> buf(new char[chunk + obj_max_line + 2]);  // not zeroed: always written first
-    std::size_t have = 0, line_no = 0;
+    std::size_t have = 0, line_no = 0, base = 0;  // base: the input offset of buf[0]
     bool eof = false;
     while (!eof || have > 0) {
         if (!eof) {
@@ -384,7 +550,7 @@ obj_mesh<T> read_obj(byte_source& in, const std::string& file) {
             ++line_no;
             if (end - pos > obj_max_line)
                 fail(file, line_no, "line longer than " + std::to_string(obj_max_line) + " bytes");
-            r.line(std::string_view(buf.get() + pos, end - pos), line_no);
+            r.line(std::string_view(buf.get() + pos, end - pos), line_no, base + pos);
             pos = end + 1;
             if (pos > have) pos = have;
         }
@@ -392,6 +558,7 @@ obj_mesh<T> read_obj(byte_source& in, const std::string& file) {
         const std::size_t rest = have - pos;
         if (rest > obj_max_line) fail(file, line_no + 1, "line longer than " + std::to_string(obj_max_line) + " bytes");
         std::memmove(buf.get(), buf.get() + pos, rest);
+        base += pos;
         have = rest;
         if (eof && pos == 0 && rest == 0) break;
     }

@@ -18,6 +18,9 @@ public:
     virtual ~byte_source() = default;
     /// Reads up to n bytes into buf; 0 at the end. Throws input_error on a read error.
     virtual std::size_t read(char* buf, std::size_t n) = 0;
+    /// The bytes left to read if known (a regular file, memory), else 0: only a hint, for
+    /// sizing the mesh's lists ahead.
+    [[nodiscard]] virtual std::size_t size_hint() const { return 0; }
 };
 
 /// Bytes from memory (the fuzzer, tests).
@@ -25,6 +28,7 @@ class memory_source final : public byte_source {
 public:
     explicit memory_source(std::string_view s) : s_(s) {}
     std::size_t read(char* buf, std::size_t n) override;
+    [[nodiscard]] std::size_t size_hint() const override { return s_.size(); }
 
 private:
     std::string_view s_;
@@ -35,6 +39,7 @@ class file_source final : public byte_source {
 public:
     file_source(std::FILE* f, std::string file) : f_(f), file_(std::move(file)) {}
     std::size_t read(char* buf, std::size_t n) override;
+    [[nodiscard]] std::size_t size_hint() const override;
 
 private:
     std::FILE* f_;
