@@ -2,8 +2,8 @@
 # each "name|flags", built with exactly those flags last on the compile line (cxform's targets add
 # no option; tests/determinism checks compile_commands.json). The flag sets that cannot keep the
 # bits stop with a named error instead (tests/flags).
-# CXFORM_FLAG_MATRIX OFF (the Release and libc++ legs, which repeat a compiler another leg
-# already covers) keeps -O0 and -O2 only.
+# CXFORM_FLAG_MATRIX OFF (the Release leg, which repeats the GCC leg's compiler) keeps -O0 and
+# -O2 only.
 # Contraction forced: -ffp-contract=fast, on Clang too (where it fuses across statements,
 # disregarding pragmas: CXFORM_MUL pins the products). Also used by the transform and orientation
 # determinism programs.
