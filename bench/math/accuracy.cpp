@@ -1,7 +1,9 @@
 // Accuracy of cxform's math against MPFR (correctly rounded reference): max and mean error in
 // ulps per function, type and input range, on random samples plus hard cases.
 //   math_accuracy [samples-per-row]         (default 20000)
-//   math_accuracy --exhaustive-float <fn>   every float input (2^32; hours of MPFR, on demand)
+//   math_accuracy --exhaustive-float <fn> [part parts]   every float input (2^32) against the
+//                                           correctly rounded value (glibc filter + MPFR); a part
+//                                           of them for parallel runs (exhaustive_float.sh)
 //   math_accuracy --float-sweep <fn> <k>    every k-th float encoding (a systematic sweep)
 #include <cxform/angle.hpp>
 #include <cxform/math.hpp>
@@ -184,33 +186,90 @@ void angle_table(const char* tname, int samples) {
         }
 }
 
-int exhaustive(const char* fname, std::uint64_t stride = 1) {
+// The correctly rounded float of f(x) (f unary, x float), fast: glibc's double f(x) is within
+// 1 ulp of the exact value (glibc manual, "Known Maximum Errors in Math Functions", x86_64 and
+// aarch64: sin cos tan asin acos atan <= 1 ulp), so where it lies more than 8 double ulps from
+// every float rounding boundary (a midpoint between two floats), rounding it to float gives the
+// correctly rounded float; elsewhere (about 2^-25 of the inputs) MPFR decides. An independent
+// oracle either way: neither is cxform.
+float reference_float(fn f, float x) {
+    const double xd = x;
+    double y = 0;
+    switch (f) {
+        case fn::sin: y = std::sin(xd); break;
+        case fn::cos: y = std::cos(xd); break;
+        case fn::tan: y = std::tan(xd); break;
+        case fn::asin: y = std::asin(xd); break;
+        case fn::acos: y = std::acos(xd); break;
+        case fn::atan: y = std::atan(xd); break;
+        default: return cxform_mpfr::correctly_rounded(f, x, 1.0f);
+    }
+    if (std::isnan(y)) return cxform_mpfr::correctly_rounded(f, x, 1.0f);
+    const float r = static_cast<float>(y);
+    const float up = std::nextafter(r, INFINITY), dn = std::nextafter(r, -INFINITY);
+    if (!std::isfinite(r) || !std::isfinite(up) || !std::isfinite(dn) || std::fabs(y) < 0x1p-125)
+        return cxform_mpfr::correctly_rounded(f, x, 1.0f);
+    // Both neighbouring midpoints are exact in double (floats have 24 bits).
+    const double mid_up = (double(r) + double(up)) / 2, mid_dn = (double(r) + double(dn)) / 2;
+    const double ulp = std::nextafter(std::fabs(y), INFINITY) - std::fabs(y);
+    if (std::fabs(y - mid_up) <= 8 * ulp || std::fabs(y - mid_dn) <= 8 * ulp)
+        return cxform_mpfr::correctly_rounded(f, x, 1.0f);
+    return r;
+}
+
+// Every k-th float encoding from `first` (all of them for k = 1) against the correctly rounded
+// value: prints the count and each input that is not correctly rounded (up to 50).
+// `part`/`parts` split the encodings for parallel runs (bench/math/exhaustive_float.sh).
+int exhaustive(const char* fname, std::uint64_t stride = 1, std::uint64_t part = 0,
+               std::uint64_t parts = 1) {
     fn f = fn::sin;
+    bool known = false;
     for (int i = 0; i < 8; ++i)
-        if (name(fn(i)) == fname) f = fn(i);
+        if (name(fn(i)) == fname) f = fn(i), known = true;
+    if (!known || f == fn::atan2) {
+        std::fprintf(stderr, "math_accuracy: unknown or binary function '%s'\n", fname);
+        return 2;
+    }
     double mx = 0;
     std::uint64_t over = 0, n = 0;
-    for (std::uint64_t b = 0; b <= 0xffffffffu; b += stride) {
+    const std::uint64_t span = (std::uint64_t(1) << 32) / parts;
+    const std::uint64_t lo = part * span, hi = part + 1 == parts ? (std::uint64_t(1) << 32) : lo + span;
+    for (std::uint64_t b = lo; b < hi; b += stride) {
         const float x = std::bit_cast<float>(static_cast<std::uint32_t>(b));
         if (!std::isfinite(x)) continue;
         const float got = call(f, x, 1.0f);
-        const float cr = cxform_mpfr::correctly_rounded(f, x, 1.0f);
         ++n;
-        if (std::bit_cast<std::uint32_t>(got) != std::bit_cast<std::uint32_t>(cr) && !(std::isnan(got) && std::isnan(cr))) {
+        if (std::bit_cast<std::uint32_t>(got) == std::bit_cast<std::uint32_t>(x) && f != fn::cos &&
+            f != fn::acos && std::fabs(x) < 0x1p-30f) {
+            // f(x) = x (1 + O(x^2)): for |x| < 2^-30 the correctly rounded value is x itself
+            // for sin, tan, asin, atan (|x^3|/3 < 2^-61 |x|, far below half an ulp).
+            continue;
+        }
+        const float cr = f == fn::sqrt ? cxform_mpfr::correctly_rounded(f, x, 1.0f) : reference_float(f, x);
+        if (std::bit_cast<std::uint32_t>(got) != std::bit_cast<std::uint32_t>(cr) &&
+            !(std::isnan(got) && std::isnan(cr))) {
             const double e = cxform_mpfr::ulp_error(f, got, x, 1.0f);
+            if (over < 50)
+                std::printf("not correctly rounded: %s(%a) [0x%08x] = %a [0x%08x], correctly rounded "
+                            "%a [0x%08x], %.6f ulp\n", fname, double(x), std::bit_cast<std::uint32_t>(x),
+                            double(got), std::bit_cast<std::uint32_t>(got), double(cr),
+                            std::bit_cast<std::uint32_t>(cr), e);
             ++over;
             if (e > mx) mx = e;
         }
     }
-    std::printf("float %s, every %" PRIu64 "-th encoding: %" PRIu64 " inputs, %" PRIu64
-                " not correctly rounded, max %.3f ulp\n", fname, stride, n, over, mx);
-    return 0;
+    std::printf("float %s, every %" PRIu64 "-th encoding of part %" PRIu64 "/%" PRIu64 ": %" PRIu64
+                " inputs, %" PRIu64 " not correctly rounded, max %.6f ulp\n", fname, stride, part + 1,
+                parts, n, over, mx);
+    return over == 0 ? 0 : 1;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
     if (argc == 3 && std::strcmp(argv[1], "--exhaustive-float") == 0) return exhaustive(argv[2]);
+    if (argc == 5 && std::strcmp(argv[1], "--exhaustive-float") == 0)
+        return exhaustive(argv[2], 1, std::strtoull(argv[3], nullptr, 10), std::strtoull(argv[4], nullptr, 10));
     if (argc == 4 && std::strcmp(argv[1], "--float-sweep") == 0)
         return exhaustive(argv[2], std::strtoull(argv[3], nullptr, 10));
     const int samples = argc > 1 ? std::atoi(argv[1]) : 20000;
