@@ -5,6 +5,7 @@
 #include <cxform/math.hpp>
 
 #include <array>
+#include <cstdint>
 #include <limits>
 
 namespace {
@@ -146,6 +147,23 @@ static_assert(frexp(8.0).mantissa == 0.5 && frexp(8.0).exponent == 4 && frexp(-0
 static_assert(ldexp(0.5, 4) == 8.0 && ldexp(1.0, -1074) == 0x1p-1074 && ldexp(1.0L, 16000) > 1e4000L);
 static_assert(ldexp(1.0, 2000) == std::numeric_limits<double>::infinity());
 static_assert(frexp(0x1p-1074).exponent == -1073 && frexp(1e4000L).mantissa >= 0.5L);
+
+// Correctly rounded float: each listed correction (math/detail/float_rounding.hpp; the values are
+// MPFR's, checked again by tests/math_mpfr) is what the function gives in a constant expression.
+template <class F, std::size_t N>
+constexpr bool gives_corrections(F f, const std::array<cxform::detail::float_correction, N>& list) {
+    for (const auto& c : list)
+        if (__builtin_bit_cast(std::uint32_t, f(__builtin_bit_cast(float, c.x))) != c.result) return false;
+    return true;
+}
+static_assert(gives_corrections([](float x) { return cxform::sin(x); }, cxform::detail::sin_float_corrections));
+static_assert(gives_corrections([](float x) { return cxform::sincos(x).sin; }, cxform::detail::sin_float_corrections));
+static_assert(gives_corrections([](float x) { return cxform::cos(x); }, cxform::detail::cos_float_corrections));
+static_assert(gives_corrections([](float x) { return cxform::sincos(x).cos; }, cxform::detail::cos_float_corrections));
+static_assert(gives_corrections([](float x) { return cxform::tan(x); }, cxform::detail::tan_float_corrections));
+static_assert(gives_corrections([](float x) { return cxform::asin(x); }, cxform::detail::asin_float_corrections));
+static_assert(gives_corrections([](float x) { return cxform::acos(x); }, cxform::detail::acos_float_corrections));
+static_assert(gives_corrections([](float x) { return cxform::atan(x); }, cxform::detail::atan_float_corrections));
 
 // The cost proof: 16384 sines in ONE constant expression within Clang's default
 // -fconstexpr-steps (1,048,576): about 50 steps per sine, loop included.

@@ -3,12 +3,14 @@
 // Distributed under the Boost Software License, Version 1.0.
 #pragma once
 
+#include <array>
 #include <limits>
 #include <type_traits>
 
 #include "../scalar.hpp"
 #include "bits.hpp"
 #include "detail/constants.hpp"
+#include "detail/float_rounding.hpp"
 #include "detail/fp.hpp"
 #include "detail/overloads.hpp"
 #include "sqrt.hpp"
@@ -190,17 +192,37 @@ constexpr T acos_impl(T x) noexcept {
     return a.hi + a.lo;
 }
 
+// The float inputs whose double evaluation rounds to the wrong float (float_rounding.hpp), with
+// the correctly rounded results: every one of the 2^32 inputs was checked by
+// `bench/math/exhaustive_float.sh BUILD asin acos atan` (docs/math.md).
+// In each case the double evaluation is exactly the midpoint between two floats, and rounding
+// it to even goes the wrong way.
+inline constexpr std::array<float_correction, 0> asin_float_corrections{};
+inline constexpr std::array<float_correction, 2> acos_float_corrections{{
+    {0x328885a3u, 0x3fc90fdbu},  // acos(0x1.110b46p-26) = 0x1.921fb6p+0
+    {0x39826222u, 0x3fc907b5u},  // acos(0x1.04c444p-12) = 0x1.920f6ap+0
+}};
+inline constexpr std::array<float_correction, 2> atan_float_corrections{{
+    {0x3d8d6b23u, 0x3d8d31c3u},  // atan(0x1.1ad646p-4) = 0x1.1a6386p-4
+    {0xbd8d6b23u, 0xbd8d31c3u},  // atan(-0x1.1ad646p-4) = -0x1.1a6386p-4
+}};
+
 }  // namespace detail
 
-/// atan x in radians, in [-pi/2, pi/2]. Error <= 1 ulp (measured: docs/math.md).
-/// atan(±0) = ±0, atan(±inf) = ±pi/2 (rounded), atan(NaN) = NaN. float is evaluated in double,
-/// rounded once.
+/// atan x in radians, in [-pi/2, pi/2]. float: correctly rounded (evaluated in double, rounded
+/// once, the inputs where that rounds the wrong way corrected: float_rounding.hpp; every float
+/// input checked); double and long double: error <= 1 ulp (measured: docs/math.md).
+/// atan(±0) = ±0, atan(±inf) = ±pi/2 (rounded), atan(NaN) = NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T atan(T x) noexcept {
-    if constexpr (!std::is_same_v<T, detail::eval_t<T>>)
+    if constexpr (std::is_same_v<T, float>) {
+        const double y = detail::atan_impl(static_cast<double>(x));
+        return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::atan_float_corrections);
+    } else if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
         return static_cast<T>(detail::atan_impl(static_cast<detail::eval_t<T>>(x)));
-    else
+    } else {
         return detail::atan_impl(x);
+    }
 }
 
 /// The angle of the point (x, y) in radians, in [-pi, pi] (C's atan2: y first). Error <= 1 ulp
@@ -217,25 +239,33 @@ template <ieee_floating T>
 }
 
 /// asin x in radians, in [-pi/2, pi/2], for x in [-1, 1] (NaN outside, and for NaN). Computed as
-/// atan(x / sqrt(1 - x^2)) with 1 - x^2 exact; error <= 1 ulp (measured:
-/// docs/math.md).
+/// atan(x / sqrt(1 - x^2)) with 1 - x^2 exact. float: correctly rounded (as atan); double and
+/// long double: error <= 1 ulp (measured: docs/math.md).
 template <ieee_floating T>
 [[nodiscard]] constexpr T asin(T x) noexcept {
-    if constexpr (!std::is_same_v<T, detail::eval_t<T>>)
+    if constexpr (std::is_same_v<T, float>) {
+        const double y = detail::asin_impl(static_cast<double>(x));
+        return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::asin_float_corrections);
+    } else if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
         return static_cast<T>(detail::asin_impl(static_cast<detail::eval_t<T>>(x)));
-    else
+    } else {
         return detail::asin_impl(x);
+    }
 }
 
 /// acos x in radians, in [0, pi], for x in [-1, 1] (NaN outside, and for NaN); acos(1) = +0.
-/// Computed as atan(sqrt(1 - x^2) / x) with 1 - x^2 exact; error <= 1 ulp (measured:
-/// docs/math.md).
+/// Computed as atan(sqrt(1 - x^2) / x) with 1 - x^2 exact. float: correctly rounded (as atan);
+/// double and long double: error <= 1 ulp (measured: docs/math.md).
 template <ieee_floating T>
 [[nodiscard]] constexpr T acos(T x) noexcept {
-    if constexpr (!std::is_same_v<T, detail::eval_t<T>>)
+    if constexpr (std::is_same_v<T, float>) {
+        const double y = detail::acos_impl(static_cast<double>(x));
+        return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::acos_float_corrections);
+    } else if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
         return static_cast<T>(detail::acos_impl(static_cast<detail::eval_t<T>>(x)));
-    else
+    } else {
         return detail::acos_impl(x);
+    }
 }
 
 // Plain overloads, so that `using namespace cxform;` next to <cmath> never silently calls the C

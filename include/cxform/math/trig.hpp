@@ -3,10 +3,12 @@
 // Distributed under the Boost Software License, Version 1.0.
 #pragma once
 
+#include <array>
 #include <limits>
 #include <type_traits>
 
 #include "../scalar.hpp"
+#include "detail/float_rounding.hpp"
 #include "detail/fp.hpp"
 #include "detail/overloads.hpp"
 #include "detail/reduce.hpp"
@@ -102,44 +104,78 @@ constexpr sincos_result<T> sincos_impl(T x) noexcept {
     return {x < T(0) ? -sv : sv, c.hi + c.lo};
 }
 
+// The float inputs whose double evaluation rounds to the wrong float (float_rounding.hpp), with
+// the correctly rounded results: every one of the 2^32 inputs was checked by
+// `bench/math/exhaustive_float.sh BUILD sin cos tan` (docs/math.md).
+// In each case the double evaluation is exactly the midpoint between two floats (for example
+// sin(9830.4f) in double is -0x1.63f4bbp-2), and rounding it to even goes the wrong way.
+inline constexpr std::array<float_correction, 2> sin_float_corrections{{
+    {0x46199998u, 0xbeb1fa5du},  // sin(0x1.33333p+13) = -0x1.63f4bap-2
+    {0xc6199998u, 0x3eb1fa5du},  // sin(-0x1.33333p+13) = 0x1.63f4bap-2
+}};
+inline constexpr std::array<float_correction, 4> cos_float_corrections{{
+    {0x5f18b878u, 0x3f7f14bbu},  // cos(0x1.3170fp+63) = 0x1.fe2976p-1
+    {0x6115cb11u, 0x3f78142fu},  // cos(0x1.2b9622p+67) = 0x1.f0285ep-1
+    {0xdf18b878u, 0x3f7f14bbu},  // cos(-0x1.3170fp+63)
+    {0xe115cb11u, 0x3f78142fu},  // cos(-0x1.2b9622p+67)
+}};
+inline constexpr std::array<float_correction, 0> tan_float_corrections{};
+
 }  // namespace detail
 
-/// sin x, x in radians. Error <= 1 ulp over the whole finite range (exact Payne–Hanek
-/// reduction beyond 2^20 pi/2), for float, double and long double. sin(±0) = ±0, sin(±inf) =
-/// sin(NaN) = NaN. float is evaluated in double and rounded once. Measured errors against MPFR
-/// and Clang constexpr steps per call: docs/math.md.
+/// sin x, x in radians. float: correctly rounded (evaluated in double and rounded once, with
+/// the inputs where that rounds the wrong way corrected: float_rounding.hpp; every float input
+/// checked). double and long double: error <= 1 ulp over the whole finite range (exact
+/// Payne–Hanek reduction beyond 2^20 pi/2). sin(±0) = ±0, sin(±inf) = sin(NaN) = NaN. Measured
+/// errors against MPFR and Clang constexpr steps per call: docs/math.md.
 template <ieee_floating T>
 [[nodiscard]] constexpr T sin(T x) noexcept {
-    if constexpr (!std::is_same_v<T, detail::eval_t<T>>)
+    if constexpr (std::is_same_v<T, float>) {
+        const double y = detail::sin_impl(static_cast<double>(x));
+        return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::sin_float_corrections);
+    } else if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
         return static_cast<T>(detail::sin_impl(static_cast<detail::eval_t<T>>(x)));
-    else
+    } else {
         return detail::sin_impl(x);
+    }
 }
 
-/// cos x, x in radians. Error <= 1 ulp over the whole finite range (measured:
-/// docs/math.md). cos(±0) = 1, cos(±inf) = cos(NaN) = NaN.
+/// cos x, x in radians. float: correctly rounded (as sin). double and long double: error
+/// <= 1 ulp over the whole finite range (measured: docs/math.md). cos(±0) = 1, cos(±inf) = cos(NaN) = NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T cos(T x) noexcept {
-    if constexpr (!std::is_same_v<T, detail::eval_t<T>>)
+    if constexpr (std::is_same_v<T, float>) {
+        const double y = detail::cos_impl(static_cast<double>(x));
+        return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::cos_float_corrections);
+    } else if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
         return static_cast<T>(detail::cos_impl(static_cast<detail::eval_t<T>>(x)));
-    else
+    } else {
         return detail::cos_impl(x);
+    }
 }
 
-/// tan x, x in radians: sin/cos of the reduced argument divided in double precision of T;
-/// error <= 1 ulp (measured: docs/math.md). tan(±0) = ±0, tan(±inf) = tan(NaN) = NaN.
+/// tan x, x in radians: sin/cos of the reduced argument divided in double precision of T.
+/// float: correctly rounded (as sin); double and long double: error <= 1 ulp (measured: docs/math.md). tan(±0) = ±0, tan(±inf) = tan(NaN) = NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T tan(T x) noexcept {
-    if constexpr (!std::is_same_v<T, detail::eval_t<T>>)
+    if constexpr (std::is_same_v<T, float>) {
+        const double y = detail::tan_impl(static_cast<double>(x));
+        return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::tan_float_corrections);
+    } else if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
         return static_cast<T>(detail::tan_impl(static_cast<detail::eval_t<T>>(x)));
-    else
+    } else {
         return detail::tan_impl(x);
+    }
 }
 
 /// {sin x, cos x} with one reduction; bit-identical to sin(x) and cos(x).
 template <ieee_floating T>
 [[nodiscard]] constexpr sincos_result<T> sincos(T x) noexcept {
-    if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
+    if constexpr (std::is_same_v<T, float>) {
+        const auto r = detail::sincos_impl(static_cast<double>(x));
+        return {CXFORM_DETAIL_FLOAT_RESULT(x, r.sin, detail::sin_float_corrections),
+                CXFORM_DETAIL_FLOAT_RESULT(x, r.cos, detail::cos_float_corrections)};
+    } else if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
         const auto r = detail::sincos_impl(static_cast<detail::eval_t<T>>(x));
         return {static_cast<T>(r.sin), static_cast<T>(r.cos)};
     } else {

@@ -1,0 +1,45 @@
+// cxform — correctly rounded float results: a float function is its double evaluation rounded
+// to float, corrected for the few inputs where that double lies so close to a midpoint between
+// two floats that it rounds the wrong way (found by checking every float input).
+// Distributed under the Boost Software License, Version 1.0.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace cxform::detail {
+
+/// A float input (bits) whose double evaluation rounds to the wrong float, and the correctly
+/// rounded result (bits). Each function's list comes from bench/math/exhaustive_float.sh, which
+/// checks all 2^32 inputs against glibc and MPFR (docs/math.md); the result is MPFR's.
+struct float_correction {
+    std::uint32_t x;
+    std::uint32_t result;
+};
+
+/// The correctly rounded float of an input whose double evaluation y lies near a float midpoint:
+/// the listed result where x is listed, float(y) otherwise (correct there: the exhaustive check
+/// found no other input rounding the wrong way).
+template <std::size_t N>
+constexpr float corrected_float(float x, double y, const std::array<float_correction, N>& list) noexcept {
+    const std::uint32_t b = __builtin_bit_cast(std::uint32_t, x);
+    for (const float_correction& c : list)
+        if (c.x == b) return __builtin_bit_cast(float, c.result);
+    return static_cast<float>(y);
+}
+
+}  // namespace cxform::detail
+
+/// float(y) for y, the double evaluation of a float function at x, made correctly rounded by
+/// `list` (a std::array<float_correction, N>). Only where y lies within 2 double ulps of a
+/// midpoint between two floats — the 29 significand bits below float precision within 2 of
+/// 2^28 — can float(y) differ from the correctly rounded float, since y is within 0.6 double ulp
+/// of the exact value (docs/math.md): only there is the list searched. A macro, not a call, so
+/// that a constant evaluation spends no step on the test (y is named three times: pass a
+/// variable). Normal float results; the subnormal range needs no correction (the exhaustive
+/// check covers it).
+#define CXFORM_DETAIL_FLOAT_RESULT(x, y, list)                                                    \
+    ((((__builtin_bit_cast(std::uint64_t, (y)) - 0x0ffffffeu) & 0x1fffffffu) <= 4u)               \
+         ? ::cxform::detail::corrected_float((x), (y), (list))                                    \
+         : static_cast<float>(y))
