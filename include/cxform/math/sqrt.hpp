@@ -150,14 +150,17 @@ template <class T>
 /// rounded once more, which is still correctly rounded (53 >= 2*24 + 2).
 template <ieee_floating T>
 [[nodiscard]] constexpr T sqrt(T x) noexcept {
-    // One statement, and the builtin rather than std::is_constant_evaluated(): a constant
-    // evaluation spends one Clang step here, not five.
-    if (detail::has_sqrt_instruction<T> && !__builtin_is_constant_evaluated() && x > T(0))
-        return detail::sqrt_instruction(x);
+    // The instruction is chosen inside statements the software path has anyway, with the
+    // builtin rather than std::is_constant_evaluated() (a call): a constant evaluation spends
+    // no extra Clang step on it (a table of 4096 slerps sits near the default step limit).
     if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
-        return static_cast<T>(cxform::sqrt(static_cast<detail::eval_t<T>>(x)));
+        return detail::has_sqrt_instruction<T> && !__builtin_is_constant_evaluated() && x > T(0)
+                   ? detail::sqrt_instruction(x)
+                   : static_cast<T>(cxform::sqrt(static_cast<detail::eval_t<T>>(x)));
     } else {
-        if (!(x > T(0))) return detail::exactly_equal(x, T(0)) ? x : std::numeric_limits<T>::quiet_NaN();
+        if (!(x > T(0)) || (detail::has_sqrt_instruction<T> && !__builtin_is_constant_evaluated()))
+            return x > T(0) ? detail::sqrt_instruction(x)
+                 : detail::exactly_equal(x, T(0)) ? x : std::numeric_limits<T>::quiet_NaN();
         if (!(x <= (std::numeric_limits<T>::max)())) return x;  // +inf
         if constexpr (std::is_same_v<T, double>) {
             // Exponent games on the bits directly: few constexpr steps.
