@@ -37,7 +37,9 @@ for leg in "${legs[@]}"; do
     passed=$((count - failed))
     ((total_pass += passed, total_fail += failed))
     result=passed
-    if ((rc != 0)); then
+    # A failing test fails the leg even where `cmake --workflow` exits 0 for it (seen with
+    # Debian 12's CMake 3.25: a failing test step, exit status 0).
+    if ((rc != 0 || failed != 0)); then
         result=FAILED
         status=1
         tail -40 "${log}"

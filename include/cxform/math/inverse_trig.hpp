@@ -215,14 +215,14 @@ inline constexpr std::array<float_correction, 2> atan_float_corrections{{
 /// atan(±0) = ±0, atan(±inf) = ±pi/2 (rounded), atan(NaN) = NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T atan(T x) noexcept {
-    if constexpr (std::is_same_v<T, float>) {
+    // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
+    if constexpr (std::is_same_v<T, detail::eval_t<T>>)
+        return detail::atan_impl(x);
+    else if constexpr (std::is_same_v<T, float>) {
         const double y = detail::atan_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::atan_float_corrections);
-    } else if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
+    } else
         return static_cast<T>(detail::atan_impl(static_cast<detail::eval_t<T>>(x)));
-    } else {
-        return detail::atan_impl(x);
-    }
 }
 
 /// The angle of the point (x, y) in radians, in [-pi, pi] (C's atan2: y first). Error <= 1 ulp
@@ -243,14 +243,14 @@ template <ieee_floating T>
 /// long double: error <= 1 ulp (measured: docs/math.md).
 template <ieee_floating T>
 [[nodiscard]] constexpr T asin(T x) noexcept {
-    if constexpr (std::is_same_v<T, float>) {
+    // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
+    if constexpr (std::is_same_v<T, detail::eval_t<T>>)
+        return detail::asin_impl(x);
+    else if constexpr (std::is_same_v<T, float>) {
         const double y = detail::asin_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::asin_float_corrections);
-    } else if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
+    } else
         return static_cast<T>(detail::asin_impl(static_cast<detail::eval_t<T>>(x)));
-    } else {
-        return detail::asin_impl(x);
-    }
 }
 
 /// acos x in radians, in [0, pi], for x in [-1, 1] (NaN outside, and for NaN); acos(1) = +0.
@@ -258,14 +258,14 @@ template <ieee_floating T>
 /// double and long double: error <= 1 ulp (measured: docs/math.md).
 template <ieee_floating T>
 [[nodiscard]] constexpr T acos(T x) noexcept {
-    if constexpr (std::is_same_v<T, float>) {
+    // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
+    if constexpr (std::is_same_v<T, detail::eval_t<T>>)
+        return detail::acos_impl(x);
+    else if constexpr (std::is_same_v<T, float>) {
         const double y = detail::acos_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::acos_float_corrections);
-    } else if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
+    } else
         return static_cast<T>(detail::acos_impl(static_cast<detail::eval_t<T>>(x)));
-    } else {
-        return detail::acos_impl(x);
-    }
 }
 
 // Plain overloads, so that `using namespace cxform;` next to <cmath> never silently calls the C

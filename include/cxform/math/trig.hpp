@@ -130,56 +130,56 @@ inline constexpr std::array<float_correction, 0> tan_float_corrections{};
 /// errors against MPFR and Clang constexpr steps per call: docs/math.md.
 template <ieee_floating T>
 [[nodiscard]] constexpr T sin(T x) noexcept {
-    if constexpr (std::is_same_v<T, float>) {
+    // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
+    if constexpr (std::is_same_v<T, detail::eval_t<T>>)
+        return detail::sin_impl(x);
+    else if constexpr (std::is_same_v<T, float>) {
         const double y = detail::sin_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::sin_float_corrections);
-    } else if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
+    } else
         return static_cast<T>(detail::sin_impl(static_cast<detail::eval_t<T>>(x)));
-    } else {
-        return detail::sin_impl(x);
-    }
 }
 
 /// cos x, x in radians. float: correctly rounded (as sin). double and long double: error
 /// <= 1 ulp over the whole finite range (measured: docs/math.md). cos(±0) = 1, cos(±inf) = cos(NaN) = NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T cos(T x) noexcept {
-    if constexpr (std::is_same_v<T, float>) {
+    // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
+    if constexpr (std::is_same_v<T, detail::eval_t<T>>)
+        return detail::cos_impl(x);
+    else if constexpr (std::is_same_v<T, float>) {
         const double y = detail::cos_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::cos_float_corrections);
-    } else if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
+    } else
         return static_cast<T>(detail::cos_impl(static_cast<detail::eval_t<T>>(x)));
-    } else {
-        return detail::cos_impl(x);
-    }
 }
 
 /// tan x, x in radians: sin/cos of the reduced argument divided in double precision of T.
 /// float: correctly rounded (as sin); double and long double: error <= 1 ulp (measured: docs/math.md). tan(±0) = ±0, tan(±inf) = tan(NaN) = NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T tan(T x) noexcept {
-    if constexpr (std::is_same_v<T, float>) {
+    // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
+    if constexpr (std::is_same_v<T, detail::eval_t<T>>)
+        return detail::tan_impl(x);
+    else if constexpr (std::is_same_v<T, float>) {
         const double y = detail::tan_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::tan_float_corrections);
-    } else if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
+    } else
         return static_cast<T>(detail::tan_impl(static_cast<detail::eval_t<T>>(x)));
-    } else {
-        return detail::tan_impl(x);
-    }
 }
 
 /// {sin x, cos x} with one reduction; bit-identical to sin(x) and cos(x).
 template <ieee_floating T>
 [[nodiscard]] constexpr sincos_result<T> sincos(T x) noexcept {
-    if constexpr (std::is_same_v<T, float>) {
+    if constexpr (std::is_same_v<T, detail::eval_t<T>>) {
+        return detail::sincos_impl(x);
+    } else if constexpr (std::is_same_v<T, float>) {
         const auto r = detail::sincos_impl(static_cast<double>(x));
         return {CXFORM_DETAIL_FLOAT_RESULT(x, r.sin, detail::sin_float_corrections),
                 CXFORM_DETAIL_FLOAT_RESULT(x, r.cos, detail::cos_float_corrections)};
-    } else if constexpr (!std::is_same_v<T, detail::eval_t<T>>) {
+    } else {
         const auto r = detail::sincos_impl(static_cast<detail::eval_t<T>>(x));
         return {static_cast<T>(r.sin), static_cast<T>(r.cos)};
-    } else {
-        return detail::sincos_impl(x);
     }
 }
 
