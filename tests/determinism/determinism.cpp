@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "digest.hpp"
+
 namespace {
 
 template <class T>
@@ -86,29 +88,23 @@ constexpr auto double_table = table<double>();
 constexpr auto long_double_table = table<long double>();
 #endif
 
-// FNV-1a over the bits of the float and double tables (NaNs canonical): equal digests from
+// The digest of the float and double tables (NaNs canonical): equal digests from
 // different compilers and targets mean identical values there too (tools/flag-matrix.sh).
 template <class T, class U>
-void digest(std::uint64_t& h, const std::array<row<T>, n>& t) {
-    for (const row<T>& r : t) {
-        for (const T* v = &r.sin; v != &r.sin + 12; ++v) {
-            const U bits = *v != *v ? U(0) : std::bit_cast<U>(*v);
-            for (std::size_t b = 0; b < sizeof(U); ++b) {
-                h ^= static_cast<unsigned char>(bits >> (8 * b));
-                h *= 0x100000001b3u;
-            }
-        }
-    }
+void add(cxform_test::digest& d, const std::array<row<T>, n>& t) {
+    for (const row<T>& r : t)
+        for (const T* v = &r.sin; v != &r.sin + 12; ++v)
+            d.add(*v != *v ? U(0) : std::bit_cast<U>(*v), sizeof(U));
 }
 
 }  // namespace
 
 int main() {
-    std::uint64_t h = 0xcbf29ce484222325u;
-    digest<float, std::uint32_t>(h, float_table);
-    digest<double, std::uint64_t>(h, double_table);
+    cxform_test::digest d;
+    add<float, std::uint32_t>(d, float_table);
+    add<double, std::uint64_t>(d, double_table);
     std::printf("digest of the compile-time float and double tables: %016llx\n",
-                static_cast<unsigned long long>(h));
+                static_cast<unsigned long long>(d.h));
     int bad = compare("float", float_table) + compare("double", double_table);
 #if CXFORM_LONG_DOUBLE_MATH
     bad += compare("long double", long_double_table);

@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "../determinism/digest.hpp"
+
 namespace {
 using namespace cxform;
 constexpr std::size_t count = 256;
@@ -89,20 +91,17 @@ void same(const mat<double, N, N>& a, const mat<double, N, N>& b) {
 }  // namespace
 
 int main() {
-    // FNV-1a over the compile-time outputs' bits: equal digests from different compilers and
+    // The digest of the compile-time outputs' bits: equal digests from different compilers and
     // targets mean identical values there too (tools/flag-matrix.sh).
-    std::uint64_t h = 0xcbf29ce484222325u;
+    cxform_test::digest d;
     static_assert(sizeof(outputs) == sizeof(double) * (3 * 3 + 9 * 2 + 4 + 2), "no padding");
     const auto* bytes = reinterpret_cast<const unsigned char*>(&compile_time);
     for (std::size_t k = 0; k < sizeof(compile_time); k += sizeof(double)) {
         std::uint64_t bits = 0;
         std::memcpy(&bits, bytes + k, sizeof bits);  // one double's bits, whatever the byte order
-        for (int b = 0; b < 8; ++b) {
-            h ^= static_cast<unsigned char>(bits >> (8 * b));
-            h *= 0x100000001b3u;
-        }
+        d.add(bits, 8);
     }
-    std::printf("digest of the compile-time outputs: %016llx\n", static_cast<unsigned long long>(h));
+    std::printf("digest of the compile-time outputs: %016llx\n", static_cast<unsigned long long>(d.h));
     for (std::size_t i = 0; i < count; ++i) {
         // Launder the inputs: the run-time computation cannot be folded.
         volatile inputs laundered_storage{};

@@ -141,7 +141,8 @@ template <ieee_floating T>
 }
 
 /// cos x, x in radians. float: correctly rounded (as sin). double and long double: error
-/// <= 1 ulp over the whole finite range (measured: docs/math.md). cos(±0) = 1, cos(±inf) = cos(NaN) = NaN.
+/// <= 1 ulp over the whole finite range (measured: docs/math.md). cos(±0) = 1,
+/// cos(±inf) = cos(NaN) = NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T cos(T x) noexcept {
     // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
@@ -155,7 +156,8 @@ template <ieee_floating T>
 }
 
 /// tan x, x in radians: sin/cos of the reduced argument divided in double precision of T.
-/// float: correctly rounded (as sin); double and long double: error <= 1 ulp (measured: docs/math.md). tan(±0) = ±0, tan(±inf) = tan(NaN) = NaN.
+/// float: correctly rounded (as sin); double and long double: error <= 1 ulp (measured:
+/// docs/math.md). tan(±0) = ±0, tan(±inf) = tan(NaN) = NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T tan(T x) noexcept {
     // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
