@@ -15,7 +15,7 @@ all=("${main[@]}" pkg-config clang catch2 libmpfr-dev libgmp-dev libeigen3-dev l
      libclang-rt-14-dev libfuzzer-14-dev
      clang-19 libclang-rt-19-dev
      libc++-dev libc++abi-dev
-     g++-aarch64-linux-gnu qemu-user
+     g++-aarch64-linux-gnu g++-riscv64-linux-gnu qemu-user
      lib32gcc-12-dev lib32stdc++-12-dev libc6-dev-i386)
 
 case "${1:-}" in

@@ -11,7 +11,7 @@ legs=("$@")
 if ((${#legs[@]} == 0)); then
     # Clang 14 is the libc++ leg's compiler (everything but the sanitizers and the fuzzer);
     # `test-clang` (Clang 14 with ASan+UBSan) stays a preset, out of the default run for time.
-    legs=(test test-clang19 test-release test-libcxx test-aarch64)
+    legs=(test test-clang19 test-release test-libcxx test-aarch64 test-riscv64)
 fi
 
 summary=()

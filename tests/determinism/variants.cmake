@@ -23,8 +23,9 @@ if(CXFORM_FLAG_MATRIX)
         if(NOT CMAKE_CROSSCOMPILING)
             list(APPEND cxform_determinism_variants "O3_native|-O3 -march=native")
         endif()
-    elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
-        # FMA is in AArch64's base instruction set (GCC contracts by default).
+    elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|riscv64)$")
+        # FMA is in AArch64's base instruction set and in RISC-V's F/D extensions (Debian's
+        # riscv64 is rv64gc); GCC contracts by default.
         list(APPEND cxform_determinism_variants "fma_fast|-O2 ${cxform_fast_contract}" "O3|-O3")
     else()
         message(STATUS "cxform: determinism FMA variants skipped: no FMA flag known for ${CMAKE_SYSTEM_PROCESSOR}")
