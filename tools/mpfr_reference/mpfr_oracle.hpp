@@ -24,46 +24,91 @@ void set(mpfr_t r, T x) {
     else mpfr_set_d(r, static_cast<double>(x), MPFR_RNDN);
 }
 
-// f(x[, y]) at `prec` bits into r (x, y exact); for atan2, x and y are the point: atan2(y, x).
+// f(x[, y]) rounded once to r's precision (x, y exact, held at `prec` bits); for atan2, x and y
+// are the point: atan2(y, x). Returns MPFR's ternary value (the sign of r - exact).
 template <class T>
-void eval(fn f, mpfr_t r, T x, T y = T(0), int prec = 256) {
+int eval(fn f, mpfr_t r, T x, T y = T(0), int prec = 256) {
     mpfr_t a, b;
     mpfr_inits2(prec, a, b, static_cast<mpfr_ptr>(nullptr));
     set(a, x);
     set(b, y);
+    int t = 0;
     switch (f) {
-        case fn::sin: mpfr_sin(r, a, MPFR_RNDN); break;
-        case fn::cos: mpfr_cos(r, a, MPFR_RNDN); break;
-        case fn::tan: mpfr_tan(r, a, MPFR_RNDN); break;
-        case fn::asin: mpfr_asin(r, a, MPFR_RNDN); break;
-        case fn::acos: mpfr_acos(r, a, MPFR_RNDN); break;
-        case fn::atan: mpfr_atan(r, a, MPFR_RNDN); break;
-        case fn::atan2: mpfr_atan2(r, b, a, MPFR_RNDN); break;  // (x, y) -> atan2(y, x)
-        case fn::sqrt: mpfr_sqrt(r, a, MPFR_RNDN); break;
+        case fn::sin: t = mpfr_sin(r, a, MPFR_RNDN); break;
+        case fn::cos: t = mpfr_cos(r, a, MPFR_RNDN); break;
+        case fn::tan: t = mpfr_tan(r, a, MPFR_RNDN); break;
+        case fn::asin: t = mpfr_asin(r, a, MPFR_RNDN); break;
+        case fn::acos: t = mpfr_acos(r, a, MPFR_RNDN); break;
+        case fn::atan: t = mpfr_atan(r, a, MPFR_RNDN); break;
+        case fn::atan2: t = mpfr_atan2(r, b, a, MPFR_RNDN); break;  // (x, y) -> atan2(y, x)
+        case fn::sqrt: t = mpfr_sqrt(r, a, MPFR_RNDN); break;
     }
     mpfr_clears(a, b, static_cast<mpfr_ptr>(nullptr));
+    return t;
 }
+
+// Rounds to T's precision and range: r holds T's precision and was computed (rounded once) with
+// ternary t under T's exponent range (set by the caller); subnormal results are rounded once
+// more, correctly, from the ternary (mpfr_subnormalize). One rounding of the exact value, never
+// two: a 256-bit intermediate rounded again would misround a value within 2^-256 of a midpoint
+// (atan2(3 2^-149, 2) = 3 2^-150 (1 - 2^-299...), a subnormal float midpoint, is one).
+template <class T>
+T to_type(mpfr_t r, int t) {
+    t = mpfr_check_range(r, t, MPFR_RNDN);
+    mpfr_subnormalize(r, t, MPFR_RNDN);
+    if constexpr (sizeof(T) > sizeof(double)) return mpfr_get_ld(r, MPFR_RNDN);
+    else return static_cast<T>(mpfr_get_d(r, MPFR_RNDN));
+}
+
+// T's exponent range for MPFR while it lives (subnormals included via mpfr_subnormalize).
+template <class T>
+struct type_range {
+    mpfr_exp_t old_emin = mpfr_get_emin(), old_emax = mpfr_get_emax();
+    type_range() {
+        mpfr_set_emin(std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits + 1);
+        mpfr_set_emax(std::numeric_limits<T>::max_exponent);
+    }
+    ~type_range() {
+        mpfr_set_emin(old_emin);
+        mpfr_set_emax(old_emax);
+    }
+    type_range(const type_range&) = delete;
+    type_range& operator=(const type_range&) = delete;
+};
 
 // The correctly rounded T value of f (with T's subnormal range: mpfr_subnormalize).
 template <class T>
 T correctly_rounded(fn f, T x, T y = T(0)) {
     mpfr_t r;
     mpfr_init2(r, std::numeric_limits<T>::digits);
-    mpfr_t e;
-    mpfr_init2(e, 256);
-    eval(f, e, x, y);
-    const auto old_emin = mpfr_get_emin(), old_emax = mpfr_get_emax();
-    mpfr_set_emin(std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits + 1);
-    mpfr_set_emax(std::numeric_limits<T>::max_exponent);
-    int t = mpfr_set(r, e, MPFR_RNDN);
-    t = mpfr_check_range(r, t, MPFR_RNDN);
-    mpfr_subnormalize(r, t, MPFR_RNDN);
-    mpfr_set_emin(old_emin);
-    mpfr_set_emax(old_emax);
     T out;
-    if constexpr (sizeof(T) > sizeof(double)) out = mpfr_get_ld(r, MPFR_RNDN);
-    else out = static_cast<T>(mpfr_get_d(r, MPFR_RNDN));
-    mpfr_clears(r, e, static_cast<mpfr_ptr>(nullptr));
+    {
+        const type_range<T> range;
+        out = to_type<T>(r, eval(f, r, x, y));
+    }
+    mpfr_clear(r);
+    return out;
+}
+
+// sin, cos or tan of an angle of x units, u units to the turn (360: degrees, 1: turns), correctly
+// rounded to T with T's subnormal range: MPFR's sinu/cosu/tanu (sin(2 pi x / u)), which take
+// the unit as it is, so no radian conversion enters the reference. A pole of tan gives +-inf.
+enum class unit_fn { sin, cos, tan };
+template <class T>
+T correctly_rounded_unit(unit_fn f, T x, unsigned long u) {
+    mpfr_t a, r;
+    mpfr_init2(a, 256);
+    mpfr_init2(r, std::numeric_limits<T>::digits);
+    set(a, x);
+    T out;
+    {
+        const type_range<T> range;
+        const int t = f == unit_fn::sin ? mpfr_sinu(r, a, u, MPFR_RNDN)
+                    : f == unit_fn::cos ? mpfr_cosu(r, a, u, MPFR_RNDN)
+                                        : mpfr_tanu(r, a, u, MPFR_RNDN);
+        out = to_type<T>(r, t);
+    }
+    mpfr_clears(a, r, static_cast<mpfr_ptr>(nullptr));
     return out;
 }
 
