@@ -5,6 +5,9 @@
 //                                           correctly rounded value (glibc filter + MPFR); a part
 //                                           of them for parallel runs (exhaustive_float.sh)
 //   math_accuracy --float-sweep <fn> <k>    every k-th float encoding (a systematic sweep)
+//   math_accuracy --exhaustive-float deg|turn [part parts]   sin, cos and tan of every float
+//                                           as degrees / turns (MPFR sinu/cosu/tanu reference)
+//   math_accuracy --exhaustive-float deg|turn <k>            every k-th encoding of those
 #include <cxform/angle.hpp>
 #include <cxform/math.hpp>
 
@@ -264,9 +267,96 @@ int exhaustive(const char* fname, std::uint64_t stride = 1, std::uint64_t part =
     return over == 0 ? 0 : 1;
 }
 
+// The correctly rounded float sin, cos and tan of v degrees (u = 360) or v turns (u = 1), fast
+// and independent of cxform: v is reduced exactly to r in [-u/8, u/8] and a quadrant q
+// (remainder by u, then minus q quarters: both exact, the second by Sterbenz's lemma); in x87
+// long double (64-bit significand) t = r * (2 pi / u) has a relative error below 2^-63 (the
+// constant and the product, each rounded once), and glibc's sinl and cosl add at most 1 ulp
+// (2^-63; glibc manual, x86_64); on |t| <= pi/4 that makes sin t and cos t good to 2^-62
+// relative, their quotient (tan) to 2^-60.4. So where the result lies more than 2^-56 relative
+// from every float rounding boundary, rounding it to float is correctly rounded; elsewhere
+// MPFR's sinu/cosu/tanu decide.
+struct unit_triple {
+    float v[3];  // sin, cos, tan
+};
+unit_triple reference_unit(float x, unsigned long u) {
+    const double full = double(u), quarter = full / 4;
+    const double r0 = std::remainder(double(x), full);
+    const double qd = std::nearbyint(r0 / quarter);
+    const double r = r0 - qd * quarter;
+    const int q = static_cast<int>(qd) & 3;
+    if (r == 0) {  // an exact number of quarter turns: sin and cos are 0 or +-1, tan 0 or a pole
+        const float sq[4] = {0, 1, 0, -1};
+        return {{sq[q], sq[(q + 1) & 3], (q & 1) ? INFINITY : 0.0f}};
+    }
+    unit_triple out{};
+    const long double k = u == 360 ? 0x8.efa351294e9c8aep-9L /* pi / 180 */ : 0xc.90fdaa22168c235p-1L /* 2 pi */;
+    const long double t = static_cast<long double>(r) * k;
+    const long double s = sinl(t), c = cosl(t);
+    const long double y[3] = {q == 0 ? s : q == 1 ? c : q == 2 ? -s : -c,
+                              q == 0 ? c : q == 1 ? -s : q == 2 ? -c : s,
+                              (q & 1) ? -c / s : s / c};
+    for (int f = 0; f < 3; ++f) {
+        const float rf = static_cast<float>(y[f]);
+        const float up = std::nextafter(rf, INFINITY), dn = std::nextafter(rf, -INFINITY);
+        const long double mid_up = (static_cast<long double>(rf) + up) / 2, mid_dn = (static_cast<long double>(rf) + dn) / 2;
+        const long double band = fabsl(y[f]) * 0x1p-56L;
+        out.v[f] = (fabsl(y[f] - mid_up) <= band || fabsl(y[f] - mid_dn) <= band)
+                       ? cxform_mpfr::correctly_rounded_unit(cxform_mpfr::unit_fn(f), x, u)
+                       : rf;
+    }
+    return out;
+}
+
+// sin, cos and tan of every float as degrees or as turns against reference_unit: prints each
+// function's count and each input not correctly rounded (up to 50). A pole (tan of an odd number
+// of quarter turns) is NaN by design, inf in MPFR: accepted. Zeros compare as numbers (their sign
+// follows IEEE 754's sinPi, checked in static_tests/angle.cpp).
+int exhaustive_unit(const char* uname, std::uint64_t stride, std::uint64_t part, std::uint64_t parts) {
+    const bool deg = std::strcmp(uname, "deg") == 0;
+    if (!deg && std::strcmp(uname, "turn") != 0) {
+        std::fprintf(stderr, "math_accuracy: unknown unit '%s' (deg or turn)\n", uname);
+        return 2;
+    }
+    const unsigned long u = deg ? 360 : 1;
+    const char* names[3] = {deg ? "sin_deg" : "sin_turn", deg ? "cos_deg" : "cos_turn", deg ? "tan_deg" : "tan_turn"};
+    std::uint64_t over[3] = {0, 0, 0}, n = 0;
+    const std::uint64_t span = (std::uint64_t(1) << 32) / parts;
+    const std::uint64_t lo = part * span, hi = part + 1 == parts ? (std::uint64_t(1) << 32) : lo + span;
+    for (std::uint64_t b = lo; b < hi; b += stride) {
+        const float x = std::bit_cast<float>(static_cast<std::uint32_t>(b));
+        if (!std::isfinite(x)) continue;
+        ++n;
+        const auto a = deg ? cxform::degrees(x) : cxform::turns(x);
+        const float got[3] = {cxform::sin(a), cxform::cos(a), cxform::tan(a)};
+        const unit_triple cr = reference_unit(x, u);
+        for (int f = 0; f < 3; ++f) {
+            const float g = got[f], c = cr.v[f];
+            const bool ok = std::bit_cast<std::uint32_t>(g) == std::bit_cast<std::uint32_t>(c) ||
+                            (g == 0 && c == 0) || (std::isnan(g) && (std::isnan(c) || std::isinf(c)));
+            if (ok) continue;
+            if (over[f] < 50)
+                std::printf("not correctly rounded: %s(%a) [0x%08x] = %a [0x%08x], correctly rounded %a [0x%08x]\n",
+                            names[f], double(x), std::bit_cast<std::uint32_t>(x), double(g),
+                            std::bit_cast<std::uint32_t>(g), double(c), std::bit_cast<std::uint32_t>(c));
+            ++over[f];
+        }
+    }
+    for (int f = 0; f < 3; ++f)
+        std::printf("float %s, every %" PRIu64 "-th encoding of part %" PRIu64 "/%" PRIu64 ": %" PRIu64
+                    " inputs, %" PRIu64 " not correctly rounded\n", names[f], stride, part + 1, parts, n, over[f]);
+    return over[0] + over[1] + over[2] == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+    if (argc >= 3 && std::strcmp(argv[1], "--exhaustive-float") == 0 &&
+        (std::strcmp(argv[2], "deg") == 0 || std::strcmp(argv[2], "turn") == 0)) {
+        if (argc == 5) return exhaustive_unit(argv[2], 1, std::strtoull(argv[3], nullptr, 10), std::strtoull(argv[4], nullptr, 10));
+        if (argc == 4) return exhaustive_unit(argv[2], std::strtoull(argv[3], nullptr, 10), 0, 1);  // a sweep
+        return exhaustive_unit(argv[2], 1, 0, 1);
+    }
     if (argc == 3 && std::strcmp(argv[1], "--exhaustive-float") == 0) return exhaustive(argv[2]);
     if (argc == 5 && std::strcmp(argv[1], "--exhaustive-float") == 0)
         return exhaustive(argv[2], 1, std::strtoull(argv[3], nullptr, 10), std::strtoull(argv[4], nullptr, 10));

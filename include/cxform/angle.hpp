@@ -188,8 +188,9 @@ constexpr sincos_result<W> sincos_unit(W v, angle_unit u) noexcept {
 /// sin and cos of an angle, with one reduction. Degrees and turns are reduced exactly in their
 /// own unit (by 360° / 1 turn, then by 90° / a quarter turn) before the conversion to radians,
 /// so multiples of 90° give exact 0 and ±1, ±30° (+ multiples of 90°) give exact ±0.5, and large
-/// angles lose nothing. Error <= 1 ulp otherwise (the kernels' 0.57 ulp plus the rounding of
-/// the degree-to-radian product, ~2^-2p; docs/math.md). Radians: as sincos(x).
+/// angles lose nothing. float: correctly rounded (every float input checked, in degrees and in
+/// turns: docs/math.md); double and long double: error <= 1 ulp (the kernels' 0.57 ulp plus the
+/// rounding of the degree-to-radian product, ~2^-2p). Radians: as sincos(x).
 /// Non-finite values give NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr sincos_result<T> sincos(angle<T> a) noexcept {
@@ -235,8 +236,9 @@ constexpr W tan_unit(W v, angle_unit u) noexcept {
 }  // namespace detail
 
 /// tan of an angle. Degrees and turns are reduced exactly: multiples of 180° give 0, odd
-/// multiples of 45° give exactly ±1, odd multiples of 90° (poles) give NaN; otherwise the error
-/// is that of tan(x) in radians (<= 1 ulp). Non-finite values give NaN.
+/// multiples of 45° give exactly ±1, odd multiples of 90° (poles) give NaN; otherwise float is
+/// correctly rounded (every input checked) and double and long double within 1 ulp, as tan(x)
+/// in radians. Non-finite values give NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T tan(angle<T> a) noexcept {
     if (a.unit == angle_unit::radians) return cxform::tan(a.value);
