@@ -165,6 +165,18 @@ static_assert(gives_corrections([](float x) { return cxform::asin(x); }, cxform:
 static_assert(gives_corrections([](float x) { return cxform::acos(x); }, cxform::detail::acos_float_corrections));
 static_assert(gives_corrections([](float x) { return cxform::atan(x); }, cxform::detail::atan_float_corrections));
 
+// float atan2 is correctly rounded in constant expressions too (math/inverse_trig.hpp,
+// atan2_float). Two of CORE-MATH's binary32 hard cases that reach the accurate path, with MPFR's
+// correctly rounded values (the double result rounded to float gives 0x1.921facp+1 for both):
+static_assert(cxform::atan2(0x1.15cadcp+3f, -0x1.0cd504p+23f) == 0x1.921faep+1f);
+static_assert(cxform::atan2(0x1.afb924p+3f, -0x1.50688ep+23f) == 0x1.921faap+1f);
+// A tie by closed form: 3 2^-149 / 2 = 1.5 2^-149 is the midpoint between the subnormals 2^-149
+// and 2^-148, and atan q < q, so the correctly rounded value is 2^-149 (ties-to-even would give
+// 2^-148).
+static_assert(cxform::atan2(0x1.8p-148f, 2.0f) == 0x1p-149f);
+static_assert(cxform::atan2(-0x1.8p-148f, 2.0f) == -0x1p-149f);
+static_assert(cxform::atan2(0x1p-149f, 2.0f) == 0.0f);  // 2^-150: the midpoint below 2^-149
+
 // The cost proof: 16384 sines in ONE constant expression within Clang's default
 // -fconstexpr-steps (1,048,576): about 50 steps per sine, loop included.
 constexpr std::size_t table_size = 16384;

@@ -127,6 +127,17 @@ TEMPLATE_TEST_CASE("math: sqrt's software path at run time gives the instruction
         CHECK(same(m));
 }
 
+TEST_CASE("math: float atan2 is correctly rounded at run time where double rounding fails", "[math]") {
+    // MPFR's values for two of CORE-MATH's binary32 hard cases (the accurate path; the double
+    // result rounded to float is 0x1.921facp+1 for both), and a subnormal tie by closed form:
+    // 3 2^-149 / 2 is the midpoint between 2^-149 and 2^-148 and atan q < q (static_tests/
+    // math_special.cpp checks the same in constant expressions; tests/math_mpfr all of them).
+    CHECK(cxform::atan2(opaque(0x1.15cadcp+3f), opaque(-0x1.0cd504p+23f)) == 0x1.921faep+1f);
+    CHECK(cxform::atan2(opaque(0x1.afb924p+3f), opaque(-0x1.50688ep+23f)) == 0x1.921faap+1f);
+    CHECK(cxform::atan2(opaque(0x1.8p-148f), opaque(2.0f)) == 0x1p-149f);
+    CHECK(cxform::atan2(opaque(-0x1.8p-148f), opaque(2.0f)) == -0x1p-149f);
+}
+
 TEST_CASE("math: bit tools at run time agree with the C library exactly", "[math]") {
     auto rng = cxform_test::make_rng(7);
     std::uniform_real_distribution<double> d(-1e6, 1e6);

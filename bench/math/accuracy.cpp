@@ -8,6 +8,7 @@
 //   math_accuracy --exhaustive-float deg|turn [part parts]   sin, cos and tan of every float
 //                                           as degrees / turns (MPFR sinu/cosu/tanu reference)
 //   math_accuracy --exhaustive-float deg|turn <k>            every k-th encoding of those
+//   math_accuracy --atan2-dd-error <n>      the float atan2's double-double paths against MPFR
 #include <cxform/angle.hpp>
 #include <cxform/math.hpp>
 
@@ -348,9 +349,58 @@ int exhaustive_unit(const char* uname, std::uint64_t stride, std::uint64_t part,
     return over[0] + over[1] + over[2] == 0 ? 0 : 1;
 }
 
+// The float atan2's two double-double paths (math/inverse_trig.hpp, atan2_float) against MPFR at
+// 400 bits on n random float pairs of each kind (all encodings; quotients near 1; tiny and huge
+// quotients; x < 0): the largest relative error of the fast path (atan_ratio, pi_minus), which
+// must stay well below atan2_float_fast_bound, and of the accurate path (atan2_accurate, about
+// 2^-100), and how often the accurate path runs.
+int atan2_dd_error(long n) {
+    using namespace cxform::detail;
+    std::mt19937_64 g(2024);
+    double worst_fast = 0, worst_accurate = 0;
+    long runs = 0, fallbacks = 0;
+    mpfr_t e, t, h;
+    mpfr_inits2(400, e, t, h, static_cast<mpfr_ptr>(nullptr));
+    auto rel = [&](dd<double> a) {
+        mpfr_set_d(t, a.hi, MPFR_RNDN);
+        mpfr_add_d(t, t, a.lo, MPFR_RNDN);
+        mpfr_sub(t, t, e, MPFR_RNDN);
+        mpfr_div(t, t, e, MPFR_RNDN);
+        return std::fabs(mpfr_get_d(t, MPFR_RNDN));
+    };
+    for (int kind = 0; kind < 4; ++kind)
+        for (long i = 0; i < n; ++i) {
+            float y = std::bit_cast<float>(static_cast<std::uint32_t>(g()) & 0x7fffffffu);
+            float x = std::bit_cast<float>(static_cast<std::uint32_t>(g()));
+            if (kind == 1) x = y * std::uniform_real_distribution<float>(0.5f, 2.0f)(g);
+            if (kind == 2) x = std::ldexp(y, static_cast<int>(g() % 60) - 30);
+            if (kind == 3) x = -std::fabs(x);
+            if (!(y > 0 && std::isfinite(y) && std::isfinite(x) && x != 0)) continue;
+            const double ay = y, ax = std::fabs(double(x));
+            const int ex = exponent_of(ax);
+            const double ys = scale_by_pow2(ay, -ex), xs = scale_by_pow2(ax, -ex);
+            mpfr_set_d(t, ys, MPFR_RNDN);
+            mpfr_set_d(h, x < 0 ? -xs : xs, MPFR_RNDN);
+            mpfr_atan2(e, t, h, MPFR_RNDN);
+            dd<double> a = atan_ratio(dd<double>{ys, 0.0}, dd<double>{xs, 0.0});
+            if (x < 0) a = pi_minus(a);
+            worst_fast = std::max(worst_fast, rel(a));
+            worst_accurate = std::max(worst_accurate, rel(atan2_accurate(ys, xs, x < 0)));
+            const float_split sp = split_at_midpoint(a.hi, a.lo);
+            fallbacks += !(std::fabs(sp.dist) > a.hi * atan2_float_fast_bound);
+            ++runs;
+        }
+    mpfr_clears(e, t, h, static_cast<mpfr_ptr>(nullptr));
+    std::printf("float atan2, %ld random pairs: fast path max relative error 2^%.2f (bound 2^%.0f), "
+                "accurate path 2^%.2f; accurate path taken %ld times\n", runs, std::log2(worst_fast),
+                std::log2(atan2_float_fast_bound), std::log2(worst_accurate), fallbacks);
+    return worst_fast < atan2_float_fast_bound / 2 && worst_accurate < 0x1p-100 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+    if (argc == 3 && std::strcmp(argv[1], "--atan2-dd-error") == 0) return atan2_dd_error(std::atol(argv[2]));
     if (argc >= 3 && std::strcmp(argv[1], "--exhaustive-float") == 0 &&
         (std::strcmp(argv[2], "deg") == 0 || std::strcmp(argv[2], "turn") == 0)) {
         if (argc == 5) return exhaustive_unit(argv[2], 1, std::strtoull(argv[3], nullptr, 10), std::strtoull(argv[4], nullptr, 10));

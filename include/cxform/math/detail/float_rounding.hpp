@@ -29,6 +29,25 @@ constexpr float corrected_float(float x, double y, const std::array<float_correc
     return static_cast<float>(y);
 }
 
+/// A positive v = hi + lo (|lo| <= ulp(hi) / 2) beside the float midpoint m nearest to hi:
+/// `nearer` is float(hi), `farther` the float on m's other side, and `dist` the signed distance
+/// v - m counted toward `nearer` (positive: v rounds to `nearer`; negative: to `farther`). Exact
+/// when hi and m are within a factor 2 (Sterbenz), i.e. unless v is far below the normal range;
+/// its sign is right in every case. For the correctly rounded float of a value known to within
+/// an error bound: decided when |dist| exceeds the bound.
+struct float_split {
+    float nearer, farther;
+    double dist;
+};
+constexpr float_split split_at_midpoint(double hi, double lo) noexcept {
+    const float f = static_cast<float>(hi);
+    const double fd = static_cast<double>(f);
+    const std::uint32_t b = __builtin_bit_cast(std::uint32_t, f);
+    const float g = __builtin_bit_cast(float, hi > fd ? b + 1u : b - 1u);
+    const double m = (fd + static_cast<double>(g)) * 0.5;  // exact: floats have 24 bits
+    return {f, g, fd > m ? (hi - m) + lo : (m - hi) - lo};
+}
+
 }  // namespace cxform::detail
 
 /// float(y) for y, the double evaluation of a float function at x, made correctly rounded by

@@ -87,6 +87,25 @@ template <class T>
     return fast_two_sum(q, r / (b.hi + b.lo));
 }
 
+/// -(a.hi + a.lo), exactly.
+template <class T>
+[[nodiscard]] constexpr dd<T> operator-(dd<T> a) noexcept { return {-a.hi, -a.lo}; }
+
+/// (a.hi + a.lo) + (b.hi + b.lo) as a dd, relative error about 2^(-2p+1) where a and b do not
+/// nearly cancel (|a + b| >= |a| / 2 or so).
+template <class T>
+[[nodiscard]] constexpr dd<T> dd_add(dd<T> a, dd<T> b) noexcept {
+    const dd<T> s = two_sum(a.hi, b.hi);
+    return fast_two_sum(s.hi, s.lo + (a.lo + b.lo));
+}
+
+/// (a.hi + a.lo) * (b.hi + b.lo) as a dd, relative error about 2^(-2p+2) (two_prod's range).
+template <class T>
+[[nodiscard]] constexpr dd<T> dd_mul(dd<T> a, dd<T> b) noexcept {
+    const dd<T> p = two_prod(a.hi, b.hi);
+    return fast_two_sum(p.hi, p.lo + (CXFORM_MUL(a.hi, b.lo) + CXFORM_MUL(a.lo, b.hi)));
+}
+
 /// 2^k as T, for k in T's normal exponent range (exact).
 template <class T>
 [[nodiscard]] constexpr T pow2(int k) noexcept {
