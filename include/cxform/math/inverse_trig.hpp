@@ -176,7 +176,9 @@ constexpr dd<double> atan_accurate(dd<double> v) noexcept {
         const double c = k * 0.125;
         const dd<double> num = fast_two_sum(v.hi - c, v.lo);  // v.hi - c exact (Sterbenz)
         const dd<double> vc = two_prod(v.hi, c);
-        t = dd_div(num, dd_add(dd<double>{1.0, 0.0}, dd<double>{vc.hi, vc.lo + CXFORM_MUL(v.lo, c)}));
+        const dd<double> den =
+            dd_add(dd<double>{1.0, 0.0}, dd<double>{vc.hi, vc.lo + CXFORM_MUL(v.lo, c)});
+        t = dd_div(num, den);
     }
     const dd<double> z = dd_mul(t, t);
     dd<double> p = dd_div(dd<double>{1.0, 0.0}, dd<double>{25.0, 0.0});
@@ -224,14 +226,16 @@ constexpr float atan2_float(float yf, float xf) noexcept {
     const double y = yf, x = xf;
     const bool yneg = signbit(y), xneg = signbit(x);
     const double ay = yneg ? -y : y, ax = xneg ? -x : x;
-    if (!(ay > 0.0 && ay < inf && ax > 0.0 && ax < inf)) return static_cast<float>(atan2_impl(y, x));
+    if (!(ay > 0.0 && ay < inf && ax > 0.0 && ax < inf))
+        return static_cast<float>(atan2_impl(y, x));
     const int ey = exponent_of(ay), ex = exponent_of(ax);
     const double ys = scale_by_pow2(ay, -ex), xs = scale_by_pow2(ax, -ex);  // exact, xs in [1, 2)
     float r;
     if (ex - ey >= 27 && !xneg) {
         const dd<double> q = dd_div(dd<double>{ys, 0.0}, dd<double>{xs, 0.0});
         const float_split s = split_at_midpoint(q.hi, q.lo);  // ys / xs = |y / x|
-        r = s.dist > 0.0 ? s.nearer : s.dist < 0.0 ? s.farther : (s.nearer < s.farther ? s.nearer : s.farther);
+        const float toward_zero = s.nearer < s.farther ? s.nearer : s.farther;
+        r = s.dist > 0.0 ? s.nearer : s.dist < 0.0 ? s.farther : toward_zero;
     } else {
         dd<double> a = atan_ratio(dd<double>{ys, 0.0}, dd<double>{xs, 0.0});
         if (xneg) a = pi_minus(a);
@@ -309,9 +313,10 @@ template <ieee_floating T>
 }
 
 /// The angle of the point (x, y) in radians, in [-pi, pi] (C's atan2: y first). float: correctly
-/// rounded (detail::atan2_float); double and long double: error <= 1 ulp (measured: docs/math.md). Annex F special values: atan2(±0, +0) = ±0, atan2(±0, -0)
-/// = ±pi, atan2(±0, x<0) = ±pi, atan2(y>0, ±0) = pi/2, atan2(±inf, +inf) = ±pi/4, atan2(±inf, -inf)
-/// = ±3pi/4, atan2(±y, +inf) = ±0, atan2(±y, -inf) = ±pi, NaN gives NaN.
+/// rounded (detail::atan2_float); double and long double: error <= 1 ulp (measured:
+/// docs/math.md). Annex F special values: atan2(±0, +0) = ±0, atan2(±0, -0) = ±pi,
+/// atan2(±0, x<0) = ±pi, atan2(y>0, ±0) = pi/2, atan2(±inf, +inf) = ±pi/4,
+/// atan2(±inf, -inf) = ±3pi/4, atan2(±y, +inf) = ±0, atan2(±y, -inf) = ±pi, NaN gives NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T atan2(T y, T x) noexcept {
     // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
