@@ -83,21 +83,24 @@ template <class T>
 }  // namespace cxform::detail
 
 /// The contraction-proof product every kernel writes for a product that feeds a sum: detail::mul.
-/// On Clang it is spelt out as a conditional expression instead of a call, so that a constant
-/// evaluation spends no step on it (Clang counts one per statement, so two per call): kernels
-/// stay long single expressions. Its operands appear twice in the text, so a chain of nested
-/// products (a Horner polynomial) is written once as EXPR(M, ...) with M(a, b) for each product
-/// and expanded by CXFORM_POLY(EXPR, ...): once with plain products for the constant evaluator
-/// and once with pinned ones for run time, instead of doubling the text at every level.
+/// It is spelt out as a conditional expression instead of a call, so that a constant evaluation
+/// multiplies directly: on Clang it spends no step on it (Clang counts one per statement, so two
+/// per call) and kernels stay long single expressions; on GCC, whose constant evaluator pays
+/// for every call, a sine costs 34 µs instead of 55 (docs/math.md, "Compile-time cost"). Run
+/// time is unchanged (the same pinned product; GCC -O2/-O3 machine code identical). Its
+/// operands appear twice in the text, so a chain of nested products (a Horner polynomial) is
+/// written once as EXPR(M, ...) with M(a, b) for each product and expanded by
+/// CXFORM_POLY(EXPR, ...): once with plain products for the constant evaluator and once with
+/// pinned ones for run time, instead of doubling the text at every level.
 #if defined(__clang__)
-#  define CXFORM_MUL(a, b) \
-      (__builtin_is_constant_evaluated() ? (a) * (b) : ::cxform::detail::pin((a) * (b)))
-#  define CXFORM_DETAIL_MUL_CONSTANT(a, b) ((a) * (b))
 #  define CXFORM_DETAIL_MUL_RUN_TIME(a, b) ::cxform::detail::pin((a) * (b))
-#  define CXFORM_POLY(EXPR, ...)                                                     \
-      (__builtin_is_constant_evaluated() ? EXPR(CXFORM_DETAIL_MUL_CONSTANT, __VA_ARGS__) \
-                                         : EXPR(CXFORM_DETAIL_MUL_RUN_TIME, __VA_ARGS__))
 #else
-#  define CXFORM_MUL(a, b) ::cxform::detail::mul(a, b)
-#  define CXFORM_POLY(EXPR, ...) EXPR(CXFORM_MUL, __VA_ARGS__)
+#  define CXFORM_DETAIL_MUL_RUN_TIME(a, b) ::cxform::detail::mul(a, b)
 #endif
+#define CXFORM_DETAIL_MUL_CONSTANT(a, b) ((a) * (b))
+#define CXFORM_MUL(a, b)                                        \
+    (__builtin_is_constant_evaluated() ? CXFORM_DETAIL_MUL_CONSTANT(a, b) \
+                                       : CXFORM_DETAIL_MUL_RUN_TIME(a, b))
+#define CXFORM_POLY(EXPR, ...)                                                     \
+    (__builtin_is_constant_evaluated() ? EXPR(CXFORM_DETAIL_MUL_CONSTANT, __VA_ARGS__) \
+                                       : EXPR(CXFORM_DETAIL_MUL_RUN_TIME, __VA_ARGS__))
