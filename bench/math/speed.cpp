@@ -1,6 +1,6 @@
 // Run-time speed of cxform's math against glibc on the same inputs (Google Benchmark). Each
-// pair (cxform, std) runs in the same process on the same array of 4096 inputs; the script
-// bench/math/speed_ratios.sh prints ns/call and cxform/std ratios.
+// pair (cxform, std) runs in the same process on the same array of 4096 inputs. The paired
+// ratios, for every function and type, throughput and latency: bench/math/speed_pairs.sh.
 #include <cxform/math.hpp>
 
 #include <benchmark/benchmark.h>
