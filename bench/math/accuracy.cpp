@@ -9,6 +9,8 @@
 //                                           as degrees / turns (MPFR sinu/cosu/tanu reference)
 //   math_accuracy --exhaustive-float deg|turn <k>            every k-th encoding of those
 //   math_accuracy --atan2-dd-error <n>      the float atan2's double-double paths against MPFR
+//   math_accuracy --double-cr <fn> <dir> <n>  double: a hard-to-round list (dir/<fn>.wc) and n
+//                                           random inputs against the correctly rounded value
 #include <cxform/angle.hpp>
 #include <cxform/math.hpp>
 
@@ -397,10 +399,81 @@ int atan2_dd_error(long n) {
     return worst_fast < atan2_float_fast_bound / 2 && worst_accurate < 0x1p-100 ? 0 : 1;
 }
 
+// Double correct rounding, measured (issue 13's proof for double): every input of the public
+// hard-to-round list `dir/<fn>.wc` (CORE-MATH's; ../shared/data/worst-cases/), with -x (for
+// atan2: the four sign variants and the swapped point), plus `n_random` random inputs over the
+// whole range (uniform over the encodings; asin and acos over those in [-1, 1]; atan2: pairs),
+// against MPFR's correctly rounded double. Prints the counts and the largest error in ulps; exit
+// status 0 only if every result is correctly rounded.
+int double_cr(const char* fname, const char* dir, long n_random) {
+    fn f = fn::sin;
+    bool known = false;
+    for (int i = 0; i < 7; ++i)
+        if (name(fn(i)) == fname) f = fn(i), known = true;
+    if (!known) {
+        std::fprintf(stderr, "math_accuracy: unknown function '%s'\n", fname);
+        return 2;
+    }
+    long n = 0, bad = 0;
+    double mx = 0;
+    auto check = [&](double y, double x) {  // f(x), or atan2(y, x)
+        const double got = call(f, x, y);
+        const double cr = cxform_mpfr::correctly_rounded(f, x, y);
+        ++n;
+        if (std::bit_cast<std::uint64_t>(got) != std::bit_cast<std::uint64_t>(cr) && !(std::isnan(got) && std::isnan(cr))) {
+            ++bad;
+            mx = std::max(mx, cxform_mpfr::ulp_error(f, got, x, y));
+        }
+    };
+    const std::string path = std::string(dir) + "/" + fname + ".wc";
+    std::FILE* in = std::fopen(path.c_str(), "r");
+    if (!in) {
+        std::fprintf(stderr, "math_accuracy: cannot read %s\n", path.c_str());
+        return 2;
+    }
+    char line[256];
+    long listed = 0;
+    while (std::fgets(line, sizeof line, in)) {
+        if (line[0] == '#' || std::strstr(line, "snan")) continue;
+        char* end = nullptr;
+        const double a = std::strtod(line, &end);
+        if (end == line) continue;
+        ++listed;
+        if (f == fn::atan2) {
+            const double b = std::strtod(*end == ',' ? end + 1 : end, nullptr);
+            for (double sy : {1.0, -1.0})
+                for (double sx : {1.0, -1.0}) {
+                    check(sy * a, sx * b);
+                    check(sy * b, sx * a);
+                }
+        } else {
+            check(0, a);
+            check(0, -a);
+        }
+    }
+    std::fclose(in);
+    const long n_list = n, bad_list = bad;
+    std::mt19937_64 g(20261219);
+    for (long i = 0; i < n_random;) {
+        // asin, acos: bit 62 cleared keeps the exponent below 2^1, so x is uniform over the
+        // encodings in (-2, 2); those in [-1, 1] are kept.
+        const std::uint64_t mask = f == fn::asin || f == fn::acos ? 0xbfffffffffffffffull : ~0ull;
+        const double x = std::bit_cast<double>(g() & mask), y = std::bit_cast<double>(g());
+        if (!std::isfinite(x) || !std::isfinite(y) || (mask != ~0ull && !(std::fabs(x) <= 1))) continue;
+        check(y, x);
+        ++i;
+    }
+    std::printf("double %-5s: %ld listed inputs -> %ld results, %ld not correctly rounded; %ld random, %ld not "
+                "correctly rounded; max %.4f ulp\n", fname, listed, n_list, bad_list, n - n_list, bad - bad_list, mx);
+    return bad == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     if (argc == 3 && std::strcmp(argv[1], "--atan2-dd-error") == 0) return atan2_dd_error(std::atol(argv[2]));
+    if (argc == 5 && std::strcmp(argv[1], "--double-cr") == 0)
+        return double_cr(argv[2], argv[3], std::atol(argv[4]));
     if (argc >= 3 && std::strcmp(argv[1], "--exhaustive-float") == 0 &&
         (std::strcmp(argv[2], "deg") == 0 || std::strcmp(argv[2], "turn") == 0)) {
         if (argc == 5) return exhaustive_unit(argv[2], 1, std::strtoull(argv[3], nullptr, 10), std::strtoull(argv[4], nullptr, 10));
