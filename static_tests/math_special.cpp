@@ -2,6 +2,7 @@
 // exact identities, the bit tools, and the cost proof: a 16384-entry sine table built in one
 // constant expression under Clang's default step limit.
 #include <cxform/approx.hpp>
+#include <cxform/angle.hpp>
 #include <cxform/math.hpp>
 
 #include <array>
@@ -176,6 +177,25 @@ static_assert(cxform::atan2(0x1.afb924p+3f, -0x1.50688ep+23f) == 0x1.921faap+1f)
 static_assert(cxform::atan2(0x1.8p-148f, 2.0f) == 0x1p-149f);
 static_assert(cxform::atan2(-0x1.8p-148f, 2.0f) == -0x1p-149f);
 static_assert(cxform::atan2(0x1p-149f, 2.0f) == 0.0f);  // 2^-150: the midpoint below 2^-149
+
+// The integer float path of targets without a double FPU (math/detail/float_trig_int.hpp) gives
+// the double path's (correctly rounded) bits in constant expressions too.
+constexpr bool integer_path_agrees(float x) {
+    using namespace cxform::detail;
+    auto same = [](float a, float b) {
+        return __builtin_bit_cast(std::uint32_t, a) == __builtin_bit_cast(std::uint32_t, b);
+    };
+    const float y = x / 64;
+    return same(sin_float_int(x), cxform::sin(x)) && same(cos_float_int(x), cxform::cos(x)) &&
+           same(tan_float_int(x), cxform::tan(x)) && same(atan_float_int(x), cxform::atan(x)) &&
+           (!(y >= -1.0f && y <= 1.0f) ||
+            (same(asin_float_int(y), cxform::asin(y)) && same(acos_float_int(y), cxform::acos(y)))) &&
+           same(sincos_unit_float_int(x, false).sin, cxform::sin(cxform::degrees(x))) &&
+           same(tan_unit_float_int(x, true), cxform::tan(cxform::turns(x)));
+}
+static_assert(integer_path_agrees(0.5f) && integer_path_agrees(-3.0f) && integer_path_agrees(100.25f));
+static_assert(integer_path_agrees(0x1.921fb6p+0f) && integer_path_agrees(-0x1.33333p+13f));
+static_assert(integer_path_agrees(0x1p-10f) && integer_path_agrees(1e30f) && integer_path_agrees(-45.0f));
 
 // The cost proof: 16384 sines in ONE constant expression within Clang's default
 // -fconstexpr-steps (1,048,576): about 50 steps per sine, loop included.

@@ -1,5 +1,5 @@
-# Firmware-style translation units: constant tables baked by cxform (firmware_tables.cpp) and
-# run-time code using them (firmware_runtime.cpp).
+# Firmware-style translation units: constant tables baked by cxform (firmware_tables.cpp),
+# run-time code using them (firmware_runtime.cpp) and run-time trigonometry (firmware_trig.cpp).
 #
 # Two ways in:
 #  - as part of cxform's build (host): both units are compiled with the project's warnings, to
@@ -8,7 +8,7 @@
 #      cmake -S examples/firmware -B build-m4 -G Ninja \
 #            --toolchain cmake/toolchains/arm-none-eabi.cmake -DCXFORM_ARM_CPU=cortex-m4
 #      cmake --build build-m4
-#    It builds the object library cxform_firmware (the two objects, listed in objects.txt) and
+#    It builds the object library cxform_firmware (the three objects, listed in objects.txt) and
 #    cxform_firmware.elf (linked without any C library: proof that nothing else is needed).
 if(NOT PROJECT_NAME)
     cmake_minimum_required(VERSION 3.23)
@@ -27,7 +27,7 @@ if(NOT PROJECT_NAME)
         -Wall -Wextra -Wpedantic -Wconversion -Wshadow $<$<BOOL:${CXFORM_WERROR}>:-Werror>)
 endif()
 
-add_library(cxform_firmware OBJECT firmware_tables.cpp firmware_runtime.cpp)
+add_library(cxform_firmware OBJECT firmware_tables.cpp firmware_runtime.cpp firmware_trig.cpp)
 target_link_libraries(cxform_firmware PRIVATE cxform::cxform cxform_warnings)
 set_target_properties(cxform_firmware PROPERTIES CXX_EXTENSIONS OFF)
 
@@ -43,7 +43,7 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND CMAKE_SYSTEM_PROCESSOR STREQUAL "arm
     # Keep every table and function (the entry alone would let --gc-sections drop the rest).
     set(keep "")
     foreach(sym fw_sine_f32 fw_sine_q15 fw_imu_mount_f32 fw_imu_mount_q15 fw_imu_mount_q31
-                fw_calibration_f32 fw_calibration_q16_16 fw_sine_lookup)
+                fw_calibration_f32 fw_calibration_q16_16 fw_sine_lookup fw_rotate_runtime)
         list(APPEND keep "-Wl,--undefined=${sym}")
     endforeach()
     target_link_options(cxform_firmware.elf PRIVATE -Wl,-e,fw_imu_to_body_q15 -Wl,--gc-sections

@@ -79,4 +79,6 @@ extern const cxform::mat<cxform::q16_16, 3, 3> fw_calibration_q16_16;
 void fw_imu_to_body_q15(const std::int16_t in[3], std::int16_t out[3]);
 /// A sine lookup by phase (the low 9 bits index the table).
 float fw_sine_lookup(std::uint32_t phase);
+/// Run-time trigonometry (firmware_trig.cpp): the point `in` rotated by `angle` radians.
+void fw_rotate_runtime(float angle, const float in[2], float out[2]);
 }

@@ -197,6 +197,15 @@ template <ieee_floating T>
     if (a.unit == angle_unit::radians) return cxform::sincos(a.value);
     if (!is_finite(a.value))
         return {std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::quiet_NaN()};
+#if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
+    // No double FPU: float in integers at run time, same bits (math/detail/float_trig_int.hpp).
+    if constexpr (std::is_same_v<T, float>) {
+        if (!__builtin_is_constant_evaluated()) {
+            const detail::float_pair p = detail::sincos_unit_float_int(a.value, a.unit == angle_unit::turns);
+            return {p.sin, p.cos};
+        }
+    }
+#endif
     using W = detail::angle_work_t<T>;
     const auto r = detail::sincos_unit(static_cast<W>(a.value), a.unit);
     return {static_cast<T>(r.sin), static_cast<T>(r.cos)};
@@ -243,6 +252,12 @@ template <ieee_floating T>
 [[nodiscard]] constexpr T tan(angle<T> a) noexcept {
     if (a.unit == angle_unit::radians) return cxform::tan(a.value);
     if (!is_finite(a.value)) return std::numeric_limits<T>::quiet_NaN();
+#if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
+    if constexpr (std::is_same_v<T, float>) {
+        if (!__builtin_is_constant_evaluated())
+            return detail::tan_unit_float_int(a.value, a.unit == angle_unit::turns);
+    }
+#endif
     using W = detail::angle_work_t<T>;
     return static_cast<T>(detail::tan_unit(static_cast<W>(a.value), a.unit));
 }

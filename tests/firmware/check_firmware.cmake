@@ -4,6 +4,7 @@
 #  2. the tables object has no undefined symbol at all (no sinf/cosf/sqrtf, no __aeabi_* helpers,
 #     no memcpy): the constants are baked, nothing runs; the run-time object references only
 #     the tables (no libm, no libc, no soft-float helpers; the linked image needs no C library);
+#     the run-time trigonometry object (float sincos) needs no soft-double helper;
 #  3. no .data, .bss, .init_array/.ctors/.preinit_array content (no RAM copy, no static
 #     initialiser);
 #  4. the baked bytes equal the host's compile-time values (DUMP prints them);
@@ -41,14 +42,17 @@ run("${CMAKE_COMMAND}" --build "${BINARY_DIR}")
 file(STRINGS "${BINARY_DIR}/objects.txt" objects)
 set(tables_obj "")
 set(runtime_obj "")
+set(trig_obj "")
 foreach(o IN LISTS objects)
     if(o MATCHES "firmware_tables")
         set(tables_obj "${o}")
     elseif(o MATCHES "firmware_runtime")
         set(runtime_obj "${o}")
+    elseif(o MATCHES "firmware_trig")
+        set(trig_obj "${o}")
     endif()
 endforeach()
-if(NOT tables_obj OR NOT runtime_obj)
+if(NOT tables_obj OR NOT runtime_obj OR NOT trig_obj)
     message(FATAL_ERROR "objects not found in ${BINARY_DIR}/objects.txt: ${objects}")
 endif()
 set(elf "${BINARY_DIR}/cxform_firmware.elf")
@@ -98,13 +102,27 @@ foreach(line IN LISTS runtime_undefined)
         fail("run-time object references ${CMAKE_MATCH_1} (expected only the fw_ tables)")
     endif()
 endforeach()
+# Run-time float trigonometry (cxform::sincos(float)) uses no double arithmetic on either core:
+# no __aeabi_d* soft-double helper and no C library function. On the Cortex-M4 (hard single-
+# precision float) nothing at all is undefined; the Cortex-M0 (no FPU) may call libgcc's
+# single-precision and 64-bit integer (multiply, shift) helpers.
+run("${nm}" -u "${trig_obj}")
+string(REPLACE "\n" ";" trig_undefined "${out}")
+foreach(line IN LISTS trig_undefined)
+    if(line MATCHES "U +(.+)$")
+        set(sym "${CMAKE_MATCH_1}")
+        if(CPU STREQUAL "cortex-m4" OR NOT sym MATCHES "^__aeabi_(f[a-z0-9]+|i2f|ui2f|l2f|ul2f|lmul|llsl|llsr|lasr)$")
+            fail("run-time trigonometry object references ${sym} (float sincos must need no double helper)")
+        endif()
+    endif()
+endforeach()
 run("${nm}" -u "${elf}")
 if(NOT out STREQUAL "")
     fail("linked image has undefined symbols: ${out}")
 endif()
 
 # --- 3. no writable or start-up sections --------------------------------------------------------
-foreach(o IN ITEMS "${tables_obj}" "${runtime_obj}")
+foreach(o IN ITEMS "${tables_obj}" "${runtime_obj}" "${trig_obj}")
     run("${objdump}" -h "${o}")
     string(REPLACE "\n" ";" sections "${out}")
     foreach(line IN LISTS sections)
@@ -152,7 +170,7 @@ foreach(t IN LISTS tables)
 endforeach()
 
 # --- 5. sizes -------------------------------------------------------------------------------------
-run("${size}" "${tables_obj}" "${runtime_obj}" "${elf}")
+run("${size}" "${tables_obj}" "${runtime_obj}" "${trig_obj}" "${elf}")
 get_filename_component(sizes_file "${BINARY_DIR}/../sizes-${CPU}.txt" ABSOLUTE)
 file(WRITE "${sizes_file}" "${out}")
 message(STATUS "arm-none-eabi-size (${CPU}):\n${out}")

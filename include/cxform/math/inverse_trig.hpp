@@ -11,6 +11,7 @@
 #include "bits.hpp"
 #include "detail/constants.hpp"
 #include "detail/float_rounding.hpp"
+#include "detail/float_trig_int.hpp"
 #include "detail/fp.hpp"
 #include "detail/overloads.hpp"
 #include "sqrt.hpp"
@@ -306,6 +307,9 @@ template <ieee_floating T>
     if constexpr (std::is_same_v<T, detail::eval_t<T>>)
         return detail::atan_impl(x);
     else if constexpr (std::is_same_v<T, float>) {
+#if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
+        if (!__builtin_is_constant_evaluated()) return detail::atan_float_int(x);
+#endif
         const double y = detail::atan_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::atan_float_corrections);
     } else
@@ -338,6 +342,9 @@ template <ieee_floating T>
     if constexpr (std::is_same_v<T, detail::eval_t<T>>)
         return detail::asin_impl(x);
     else if constexpr (std::is_same_v<T, float>) {
+#if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
+        if (!__builtin_is_constant_evaluated()) return detail::asin_float_int(x);
+#endif
         const double y = detail::asin_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::asin_float_corrections);
     } else
@@ -353,6 +360,9 @@ template <ieee_floating T>
     if constexpr (std::is_same_v<T, detail::eval_t<T>>)
         return detail::acos_impl(x);
     else if constexpr (std::is_same_v<T, float>) {
+#if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
+        if (!__builtin_is_constant_evaluated()) return detail::acos_float_int(x);
+#endif
         const double y = detail::acos_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::acos_float_corrections);
     } else

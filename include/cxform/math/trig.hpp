@@ -9,6 +9,7 @@
 
 #include "../scalar.hpp"
 #include "detail/float_rounding.hpp"
+#include "detail/float_trig_int.hpp"
 #include "detail/fp.hpp"
 #include "detail/overloads.hpp"
 #include "detail/reduce.hpp"
@@ -125,7 +126,8 @@ inline constexpr std::array<float_correction, 0> tan_float_corrections{};
 
 /// sin x, x in radians. float: correctly rounded (evaluated in double and rounded once, with
 /// the inputs where that rounds the wrong way corrected: float_rounding.hpp; every float input
-/// checked). double and long double: error <= 1 ulp over the whole finite range (exact
+/// checked; at run time on targets without a double FPU, in integers with the same bits:
+/// float_trig_int.hpp). double and long double: error <= 1 ulp over the whole finite range (exact
 /// Payne–Hanek reduction beyond 2^20 pi/2). sin(±0) = ±0, sin(±inf) = sin(NaN) = NaN. Measured
 /// errors against MPFR and Clang constexpr steps per call: docs/math.md.
 template <ieee_floating T>
@@ -134,6 +136,9 @@ template <ieee_floating T>
     if constexpr (std::is_same_v<T, detail::eval_t<T>>)
         return detail::sin_impl(x);
     else if constexpr (std::is_same_v<T, float>) {
+#if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
+        if (!__builtin_is_constant_evaluated()) return detail::sin_float_int(x);
+#endif
         const double y = detail::sin_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::sin_float_corrections);
     } else
@@ -149,6 +154,9 @@ template <ieee_floating T>
     if constexpr (std::is_same_v<T, detail::eval_t<T>>)
         return detail::cos_impl(x);
     else if constexpr (std::is_same_v<T, float>) {
+#if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
+        if (!__builtin_is_constant_evaluated()) return detail::cos_float_int(x);
+#endif
         const double y = detail::cos_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::cos_float_corrections);
     } else
@@ -164,6 +172,9 @@ template <ieee_floating T>
     if constexpr (std::is_same_v<T, detail::eval_t<T>>)
         return detail::tan_impl(x);
     else if constexpr (std::is_same_v<T, float>) {
+#if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
+        if (!__builtin_is_constant_evaluated()) return detail::tan_float_int(x);
+#endif
         const double y = detail::tan_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::tan_float_corrections);
     } else
@@ -176,6 +187,12 @@ template <ieee_floating T>
     if constexpr (std::is_same_v<T, detail::eval_t<T>>) {
         return detail::sincos_impl(x);
     } else if constexpr (std::is_same_v<T, float>) {
+#if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
+        if (!__builtin_is_constant_evaluated()) {
+            const detail::float_pair r = detail::sincos_float_int_pair(x);
+            return {r.sin, r.cos};
+        }
+#endif
         const auto r = detail::sincos_impl(static_cast<double>(x));
         return {CXFORM_DETAIL_FLOAT_RESULT(x, r.sin, detail::sin_float_corrections),
                 CXFORM_DETAIL_FLOAT_RESULT(x, r.cos, detail::cos_float_corrections)};
