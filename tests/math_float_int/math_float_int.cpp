@@ -6,7 +6,8 @@
 //  - against the double path at run time (detail::sin_impl etc., rounded and corrected as
 //    cxform::sin does where a double FPU exists), on 400 000 random encodings and near multiples of pi/2:
 //    same bits. Both paths are correctly rounded (bench/math checks every input), so they must
-//    agree everywhere.
+//    agree everywhere;
+//  - the 32-bit cores' bitwise division against the 128-bit one on 10^6 random pairs.
 #define CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS 1
 #include <cxform/angle.hpp>
 #include <cxform/math.hpp>
@@ -147,6 +148,17 @@ int main() {
             }
         }
     }
+    // The 64-step restoring division of 32-bit cores against the 128-bit one used here: the same
+    // exact floor(a 2^63 / b) on random normalized pairs and at the ends of the range.
+    long div_bad = 0;
+    for (int i = 0; i < 1000000; ++i) {
+        const std::uint64_t a = next() | (std::uint64_t(1) << 63), b = next() | (std::uint64_t(1) << 63);
+        const std::uint64_t pa = i == 0 ? ~std::uint64_t(0) : a, pb = i == 1 ? ~std::uint64_t(0) : b;
+        if (cxform::detail::div_q63_bitwise(pa, pb) != cxform::detail::div_q63(pa, pb) && div_bad++ < 5)
+            std::printf("FAIL division %llx / %llx\n", static_cast<unsigned long long>(pa),
+                        static_cast<unsigned long long>(pb));
+    }
+    bad += div_bad;
     std::printf("float sin/cos/tan/sincos (radians, degrees, turns), atan/asin/acos, integer path: "
                 "%zu compile-time values, "
                 "%ld run-time inputs; %ld differ\n", n_ct, n,

@@ -225,41 +225,50 @@ constexpr unit_sin_cos unit_sincos_fixed(float v, bool turns) noexcept {
     const std::uint32_t ev = (bv >> 23) & 0xffu;
     const std::uint64_t m = ev == 0 ? (bv & 0x7fffffu) : ((bv & 0x7fffffu) | 0x800000u);
     const int k = (ev == 0 ? 1 : static_cast<int>(ev)) - 150;  // |v| = m 2^k
-    // |v| mod one turn, as R 2^kr with 0 <= R < turn = T 2^kr (kr = min(k, 0)).
-    std::uint64_t R, T;
-    int kr;
-    if (k >= 0) {  // an integer: (m mod T)(2^k mod T) mod T
+    // |v| mod one turn as R 2^kr (kr = min(k, 0)), and the nearest quarter turn n (0..4), a
+    // quarter being qt 2^kr: with 32-bit divisions only (no 64-bit division helper on small
+    // cores). In degrees a turn is 360 2^-kr units, so the low -kr bits of m pass through and
+    // the rest is reduced mod 360; round(R / qt) = floor((R 2^kr + 45) / 90) exactly. In turns
+    // a turn is 2^-kr units: a mask.
+    std::uint64_t R = m, qt = 0;
+    std::uint32_t n = 0;
+    int kr = k;
+    bool exact_half = false;  // turns with -kr <= 1: |v| is a multiple of half a turn
+    if (k >= 0) {             // an integer
         kr = 0;
-        T = turns ? 1u : 360u;
-        std::uint64_t p = 1 % T, b = 2 % T;
-        for (int e = k; e > 0; e >>= 1, b = b * b % T)
-            if (e & 1) p = p * b % T;
-        R = (m % T) * p % T;
-    } else if (-k < 56) {
-        kr = k;
-        T = (turns ? std::uint64_t(1) : std::uint64_t(360)) << -k;
-        R = m % T;
-    } else {  // |v| < 2^-32 of a turn: no reduction
-        kr = k;
-        T = 0;
-        R = m;
-    }
-    // Fold to |r| <= T/2, then by the nearest quarter: |v| = q T/4 + r, |r| <= T/8, exactly.
-    bool rneg = false;
-    int q = 0;
-    std::uint64_t ar = R;  // |r|
-    if (T != 0) {
-        const std::uint64_t qt = T / 4;  // T is a multiple of 4 (360, or 1 << -k with -k >= 2)
-        if (T < 4) {                     // turns, k >= -1: |v| is a multiple of a half turn
-            q = R == 0 ? 0 : 2;
-            ar = 0;
-        } else {
-            const std::uint64_t n = (R + qt / 2) / qt;  // nearest quarter, 0..4
-            q = static_cast<int>(n & 3);
-            rneg = R < n * qt;
-            ar = rneg ? n * qt - R : R - n * qt;
+        if (turns) {
+            R = 0;
+        } else {  // (m mod 360)(2^k mod 360) mod 360
+            std::uint32_t p = 1, b = 2;
+            for (int e = k; e > 0; e >>= 1, b = b * b % 360u)
+                if (e & 1) p = p * b % 360u;
+            R = static_cast<std::uint32_t>(m) % 360u * p % 360u;
+            qt = 90;
+            n = (static_cast<std::uint32_t>(R) + 45u) / 90u;
         }
-    }
+    } else if (-k < 56) {
+        const int sh = -k;
+        const std::uint64_t low = m & ((std::uint64_t(1) << sh) - 1);
+        if (turns) {
+            R = low;
+            if (sh <= 1) {
+                exact_half = true;
+            } else {
+                qt = std::uint64_t(1) << (sh - 2);
+                n = static_cast<std::uint32_t>((R + (qt >> 1)) >> (sh - 2));
+            }
+        } else {
+            const std::uint32_t a = sh < 32 ? static_cast<std::uint32_t>(m >> sh) % 360u : 0u;
+            R = (std::uint64_t(a) << sh) | low;
+            qt = std::uint64_t(90) << sh;
+            n = (a + 45u) / 90u;
+        }
+    }  // else |v| < 2^-32 turn: no reduction (n = 0)
+    // |v| = n quarters + r, |r| <= 1/8 turn, exactly.
+    const int q = exact_half ? (R == 0 ? 0 : 2) : static_cast<int>(n & 3u);
+    const std::uint64_t nq = exact_half ? R : qt * n;
+    const bool rneg = R < nq;
+    const std::uint64_t ar = rneg ? nq - R : R - nq;  // |r|
     if (ar == 0) return {{{0, 0}, {0, 0}, false, false}, true, vneg ? (4 - q) & 3 : q};
     // r in radians: ar 2^kr times pi/180 (degrees) or 2 pi (turns), both truncated to 64 bits.
     int lz = 0;
@@ -283,19 +292,35 @@ constexpr unit_sin_cos unit_sincos_fixed(float v, bool turns) noexcept {
             q};
 }
 
-/// a / b for normalized a, b: normalized, truncated (error < 2^-63 relative); restoring
-/// division, one quotient bit per step (64-bit operations only).
-constexpr fixed_real div_fixed(fixed_real a, fixed_real b) noexcept {
-    std::uint64_t r = a.m, q = 0;
+/// floor(a 2^63 / b) for a, b in [2^63, 2^64) (a quotient in [2^62, 2^64)): restoring division,
+/// one quotient bit per step, 64-bit operations only (32-bit cores).
+constexpr std::uint64_t div_q63_bitwise(std::uint64_t a, std::uint64_t b) noexcept {
+    std::uint64_t r = a, q = 0;
     bool carry = false;  // bit 64 of r
     for (int i = 0; i < 64; ++i) {
-        const bool ge = carry || r >= b.m;
-        if (ge) r -= b.m;
+        const bool ge = carry || r >= b;
+        if (ge) r -= b;
         q = (q << 1) | (ge ? 1u : 0u);
         carry = (r >> 63) != 0;
         r <<= 1;
     }
-    // q = floor(a.m / b.m 2^63), in [2^62, 2^64).
+    return q;
+}
+/// The same quotient, with the compiler's 128-bit division where it has one (64-bit targets):
+/// both are the exact floor, so the bits are identical (tests/math_float_int compares them on
+/// random pairs).
+constexpr std::uint64_t div_q63(std::uint64_t a, std::uint64_t b) noexcept {
+#if defined(__SIZEOF_INT128__)
+    __extension__ typedef unsigned __int128 wide;
+    return static_cast<std::uint64_t>((static_cast<wide>(a) << 63) / b);
+#else
+    return div_q63_bitwise(a, b);
+#endif
+}
+
+/// a / b for normalized a, b: normalized, truncated (error < 2^-63 relative).
+constexpr fixed_real div_fixed(fixed_real a, fixed_real b) noexcept {
+    const std::uint64_t q = div_q63(a.m, b.m);  // in [2^62, 2^64)
     return q >> 63 ? fixed_real{q, 63 + a.e - b.e} : fixed_real{q << 1, 64 + a.e - b.e};
 }
 
@@ -425,10 +450,16 @@ inline constexpr q64_atan_table q64_atan{};
 
 /// atan(t) / t for |t| <= 1/16 from z = t^2 in Q64: 1 - z/3 + ... + z^8/17 with positive terms
 /// (t_k = 1/(2k+1) - z t_(k+1)), in Q63: within 2^-62.5; truncation z^9/19 < 2^-76.
+struct q63_odd_reciprocals {  // 1/(2k+1) in Q63, truncated, k = 0..8
+    std::uint64_t v[9];
+    constexpr q63_odd_reciprocals() noexcept : v{} {
+        for (int k = 0; k < 9; ++k) v[k] = (std::uint64_t(1) << 63) / static_cast<std::uint64_t>(2 * k + 1);
+    }
+};
+inline constexpr q63_odd_reciprocals q63_odd{};
 constexpr std::uint64_t q63_atan_kernel(std::uint64_t z) noexcept {
-    std::uint64_t t = (std::uint64_t(1) << 63) / 17;
-    for (int k = 7; k >= 0; --k)
-        t = (std::uint64_t(1) << 63) / static_cast<std::uint64_t>(2 * k + 1) - mul_hi(z, t);
+    std::uint64_t t = q63_odd.v[8];
+    for (int k = 7; k >= 0; --k) t = q63_odd.v[k] - mul_hi(z, t);
     return t;
 }
 
