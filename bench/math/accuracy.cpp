@@ -8,11 +8,15 @@
 //   math_accuracy --exhaustive-float deg|turn [part parts]   sin, cos and tan of every float
 //                                           as degrees / turns (MPFR sinu/cosu/tanu reference)
 //   math_accuracy --exhaustive-float deg|turn <k>            every k-th encoding of those
+//   math_accuracy --exhaustive-float sin_int|cos_int|tan_int|atan_int|asin_int|acos_int <part> <parts>: the integer float
+//                                           functions (targets without a double FPU) vs the double path
+//   math_accuracy --exhaustive-float deg_int|turn_int <part> <parts>   the same in degrees, turns
 //   math_accuracy --atan2-dd-error <n>      the float atan2's double-double paths against MPFR
 //   math_accuracy --double-cr <fn> <dir> <n>  double: a hard-to-round list (dir/<fn>.wc) and n
 //                                           random inputs against the correctly rounded value
 #include <cxform/angle.hpp>
 #include <cxform/math.hpp>
+#include <cxform/math/detail/float_trig_int.hpp>
 
 #include <bit>
 #include <cinttypes>
@@ -351,6 +355,77 @@ int exhaustive_unit(const char* uname, std::uint64_t stride, std::uint64_t part,
     return over[0] + over[1] + over[2] == 0 ? 0 : 1;
 }
 
+// The integer float sin, cos, tan, atan, asin or acos (math/detail/float_trig_int.hpp, the run-time path of
+// targets without a double FPU) on every float input against the double path, whose results are
+// the correctly rounded ones (every input checked against MPFR: `--exhaustive-float sin` etc.):
+// equal bits prove the integer path correctly rounded. For sin, cos and tan it also prints each
+// input it leaves undecided (for its correction list) and their count.
+int exhaustive_trig_int(const char* fname, std::uint64_t part, std::uint64_t parts) {
+    constexpr const char* names[6] = {"sin_int", "cos_int", "tan_int", "atan_int", "asin_int", "acos_int"};
+    int f = 0;
+    while (std::strcmp(fname, names[f]) != 0) ++f;
+    std::uint64_t n = 0, differ = 0, undecided = 0;
+    const std::uint64_t span = (std::uint64_t(1) << 32) / parts;
+    const std::uint64_t lo = part * span, hi = part + 1 == parts ? (std::uint64_t(1) << 32) : lo + span;
+    for (std::uint64_t b = lo; b < hi; ++b) {
+        const float x = std::bit_cast<float>(static_cast<std::uint32_t>(b));
+        if (!std::isfinite(x)) continue;
+        ++n;
+        using namespace cxform::detail;
+        const float got = f == 0 ? sin_float_int(x) : f == 1 ? cos_float_int(x) : f == 2 ? tan_float_int(x)
+                        : f == 3 ? atan_float_int(x) : f == 4 ? asin_float_int(x) : acos_float_int(x);
+        const float want = f == 0 ? cxform::sin(x) : f == 1 ? cxform::cos(x) : f == 2 ? cxform::tan(x)
+                         : f == 3 ? cxform::atan(x) : f == 4 ? cxform::asin(x) : cxform::acos(x);
+        if (f < 3 && (b & 0x7fffffffu) >= 0x39800000u) {
+            const bool decided = f == 2 ? tan_float_int_rounded(x).decided
+                                        : (f == 0 ? sincos_float_int(x).sin : sincos_float_int(x).cos).decided;
+            if (!decided) {
+                ++undecided;
+                std::printf("undecided: %s(%a) [0x%08x], correctly rounded %a [0x%08x]\n", fname, double(x),
+                            std::bit_cast<std::uint32_t>(x), double(want), std::bit_cast<std::uint32_t>(want));
+            }
+        }
+        if (std::bit_cast<std::uint32_t>(got) != std::bit_cast<std::uint32_t>(want) &&
+            !(std::isnan(got) && std::isnan(want)) && differ++ < 20)
+            std::printf("not correctly rounded: %s(%a) = %a, correctly rounded %a\n", fname, double(x), double(got),
+                        double(want));
+    }
+    std::printf("float %s, every 1-th encoding of part %" PRIu64 "/%" PRIu64 ": %" PRIu64 " inputs, %" PRIu64
+                " not correctly rounded (%" PRIu64 " undecided)\n", fname, part + 1, parts, n, differ, undecided);
+    return differ == 0 ? 0 : 1;
+}
+
+// The integer float sin, cos and tan of angles in degrees (`deg_int`) or turns (`turn_int`) on
+// every float input against the double path (math/detail/float_trig_int.hpp vs angle.hpp),
+// itself checked against MPFR's sinu/cosu/tanu (`--exhaustive-float deg`, `turn`). Equal bits,
+// signed zeros and NaN at the poles included.
+int exhaustive_unit_int(const char* uname, std::uint64_t part, std::uint64_t parts) {
+    const bool turns = std::strcmp(uname, "turn_int") == 0;
+    const char* names[3] = {turns ? "sin_turn_int" : "sin_deg_int", turns ? "cos_turn_int" : "cos_deg_int",
+                            turns ? "tan_turn_int" : "tan_deg_int"};
+    std::uint64_t n = 0, differ[3] = {0, 0, 0};
+    const std::uint64_t span = (std::uint64_t(1) << 32) / parts;
+    const std::uint64_t lo = part * span, hi = part + 1 == parts ? (std::uint64_t(1) << 32) : lo + span;
+    for (std::uint64_t b = lo; b < hi; ++b) {
+        const float x = std::bit_cast<float>(static_cast<std::uint32_t>(b));
+        if (!std::isfinite(x)) continue;
+        ++n;
+        const auto a = turns ? cxform::turns(x) : cxform::degrees(x);
+        const auto p = cxform::detail::sincos_unit_float_int(x, turns);
+        const float got[3] = {p.sin, p.cos, cxform::detail::tan_unit_float_int(x, turns)};
+        const float want[3] = {cxform::sin(a), cxform::cos(a), cxform::tan(a)};
+        for (int f = 0; f < 3; ++f)
+            if (std::bit_cast<std::uint32_t>(got[f]) != std::bit_cast<std::uint32_t>(want[f]) &&
+                !(std::isnan(got[f]) && std::isnan(want[f])) && differ[f]++ < 20)
+                std::printf("not correctly rounded: %s(%a) = %a, correctly rounded %a\n", names[f], double(x),
+                            double(got[f]), double(want[f]));
+    }
+    for (int f = 0; f < 3; ++f)
+        std::printf("float %s, every 1-th encoding of part %" PRIu64 "/%" PRIu64 ": %" PRIu64 " inputs, %" PRIu64
+                    " not correctly rounded\n", names[f], part + 1, parts, n, differ[f]);
+    return differ[0] + differ[1] + differ[2] == 0 ? 0 : 1;
+}
+
 // The float atan2's two double-double paths (math/inverse_trig.hpp, atan2_float) against MPFR at
 // 400 bits on n random float pairs of each kind (all encodings; quotients near 1; tiny and huge
 // quotients; x < 0): the largest relative error of the fast path (atan_ratio, pi_minus), which
@@ -474,6 +549,14 @@ int main(int argc, char** argv) {
     if (argc == 3 && std::strcmp(argv[1], "--atan2-dd-error") == 0) return atan2_dd_error(std::atol(argv[2]));
     if (argc == 5 && std::strcmp(argv[1], "--double-cr") == 0)
         return double_cr(argv[2], argv[3], std::atol(argv[4]));
+    if (argc == 5 && std::strcmp(argv[1], "--exhaustive-float") == 0 &&
+        (std::strcmp(argv[2], "sin_int") == 0 || std::strcmp(argv[2], "cos_int") == 0 ||
+         std::strcmp(argv[2], "tan_int") == 0 || std::strcmp(argv[2], "atan_int") == 0 ||
+         std::strcmp(argv[2], "asin_int") == 0 || std::strcmp(argv[2], "acos_int") == 0))
+        return exhaustive_trig_int(argv[2], std::strtoull(argv[3], nullptr, 10), std::strtoull(argv[4], nullptr, 10));
+    if (argc == 5 && std::strcmp(argv[1], "--exhaustive-float") == 0 &&
+        (std::strcmp(argv[2], "deg_int") == 0 || std::strcmp(argv[2], "turn_int") == 0))
+        return exhaustive_unit_int(argv[2], std::strtoull(argv[3], nullptr, 10), std::strtoull(argv[4], nullptr, 10));
     if (argc >= 3 && std::strcmp(argv[1], "--exhaustive-float") == 0 &&
         (std::strcmp(argv[2], "deg") == 0 || std::strcmp(argv[2], "turn") == 0)) {
         if (argc == 5) return exhaustive_unit(argv[2], 1, std::strtoull(argv[3], nullptr, 10), std::strtoull(argv[4], nullptr, 10));

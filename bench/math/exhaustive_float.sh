@@ -7,6 +7,10 @@
 # default FN: sin cos tan asin acos atan sqrt deg turn.
 # FN `deg` / `turn`: sin, cos and tan of angles in degrees / turns, against MPFR's sinu, cosu,
 # tanu (math_accuracy's reference_unit: an exact reduction and x87 long double as the filter).
+# FN `sin_int`, `cos_int`, `tan_int`, `atan_int`, `asin_int`, `acos_int`: the integer float
+# functions (targets without a double FPU) against the double path, itself checked against MPFR
+# (sin, cos, tan, atan, asin, acos); `deg_int`, `turn_int`:
+# those of angles in degrees and turns against the double path (deg, turn).
 # BUILD_DIR: a build with the benchmarks (cmake --workflow --preset bench). Exit 0 only if every
 # result is correctly rounded.
 set -euo pipefail
