@@ -224,7 +224,7 @@ inline constexpr double atan2_float_fast_bound = 0x1p-58;
 ///   known to come within 2^-100, none was found, and no proof covers it (docs/math.md).
 constexpr float atan2_float(float yf, float xf) noexcept {
     constexpr double inf = std::numeric_limits<double>::infinity();
-    const double y = yf, x = xf;
+    const double y = static_cast<double>(yf), x = static_cast<double>(xf);
     const bool yneg = signbit(y), xneg = signbit(x);
     const double ay = yneg ? -y : y, ax = xneg ? -x : x;
     if (!(ay > 0.0 && ay < inf && ax > 0.0 && ax < inf))
