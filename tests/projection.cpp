@@ -14,7 +14,6 @@
 #include <random>
 
 using namespace cxform;
-using cxform_test::dies;
 using cxform_test::violates_precondition;
 using cxform_test::max_error_eps;
 using cxform_test::opaque;
