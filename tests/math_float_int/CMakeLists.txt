@@ -4,5 +4,6 @@
 # the double path at run time. Every input is checked by bench/math (docs/math.md).
 add_executable(cxform_math_float_int math_float_int.cpp)
 target_link_libraries(cxform_math_float_int PRIVATE cxform::cxform cxform_warnings)
+target_include_directories(cxform_math_float_int PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
 add_test(NAME runtime.math_float_int COMMAND cxform_math_float_int)
 set_tests_properties(runtime.math_float_int PROPERTIES LABELS "runtime")

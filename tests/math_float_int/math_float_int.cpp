@@ -18,6 +18,8 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "runtime_input.hpp"
+
 static_assert(CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS == 1);
 
 namespace {
@@ -50,38 +52,25 @@ constexpr auto ct = [] {
     return t;
 }();
 
-volatile float sink;
-float opaque(float x) {
-    sink = x;
-    return sink;
-}
+using cxform_test::opaque;
+
 bool same(float a, float b) {
     return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b) || (std::isnan(a) && std::isnan(b));
 }
-float sin_double_path(float x) {
-    const double y = cxform::detail::sin_impl(static_cast<double>(x));
-    return CXFORM_DETAIL_FLOAT_RESULT(x, y, cxform::detail::sin_float_corrections);
+// A float function on the double path, as cxform evaluates it where a double FPU exists: the
+// double evaluation rounded once, corrected from the function's list.
+template <std::size_t N>
+float double_path(double (*impl)(double), float x, const std::array<cxform::detail::float_correction, N>& list) {
+    const double y = impl(static_cast<double>(x));
+    return CXFORM_DETAIL_FLOAT_RESULT(x, y, list);
 }
-float cos_double_path(float x) {
-    const double y = cxform::detail::cos_impl(static_cast<double>(x));
-    return CXFORM_DETAIL_FLOAT_RESULT(x, y, cxform::detail::cos_float_corrections);
-}
-float tan_double_path(float x) {
-    const double y = cxform::detail::tan_impl(static_cast<double>(x));
-    return CXFORM_DETAIL_FLOAT_RESULT(x, y, cxform::detail::tan_float_corrections);
-}
-float atan_double_path(float x) {
-    const double y = cxform::detail::atan_impl(static_cast<double>(x));
-    return CXFORM_DETAIL_FLOAT_RESULT(x, y, cxform::detail::atan_float_corrections);
-}
-float asin_double_path(float x) {
-    const double y = cxform::detail::asin_impl(static_cast<double>(x));
-    return CXFORM_DETAIL_FLOAT_RESULT(x, y, cxform::detail::asin_float_corrections);
-}
-float acos_double_path(float x) {
-    const double y = cxform::detail::acos_impl(static_cast<double>(x));
-    return CXFORM_DETAIL_FLOAT_RESULT(x, y, cxform::detail::acos_float_corrections);
-}
+namespace cxd = cxform::detail;
+float sin_double_path(float x) { return double_path(cxd::sin_impl<double>, x, cxd::sin_float_corrections); }
+float cos_double_path(float x) { return double_path(cxd::cos_impl<double>, x, cxd::cos_float_corrections); }
+float tan_double_path(float x) { return double_path(cxd::tan_impl<double>, x, cxd::tan_float_corrections); }
+float atan_double_path(float x) { return double_path(cxd::atan_impl<double>, x, cxd::atan_float_corrections); }
+float asin_double_path(float x) { return double_path(cxd::asin_impl<double>, x, cxd::asin_float_corrections); }
+float acos_double_path(float x) { return double_path(cxd::acos_impl<double>, x, cxd::acos_float_corrections); }
 // sin, cos and tan of an angle in degrees or turns on the double path (angle.hpp's).
 struct unit3 {
     float s, c, t;
@@ -111,13 +100,8 @@ int main() {
             if (bad++ < 10) std::printf("FAIL x = %a: run time differs from compile time\n", double(x));
         }
     }
-    std::uint64_t s = 0x9e3779b97f4a7c15u;
-    auto next = [&s] {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        return s;
-    };
+    auto rng = cxform_test::make_rng();
+    auto next = [&rng] { return static_cast<std::uint64_t>(rng()); };
     long n = 0;
     for (int i = 0; i < 400000; ++i) {
         float x = std::bit_cast<float>(static_cast<std::uint32_t>(next()));
