@@ -196,6 +196,15 @@ void angle_table(const char* tname, int samples) {
         }
 }
 
+// The float encodings [lo, hi) of part `part` of `parts` (parallel runs of the exhaustive checks).
+struct encodings {
+    std::uint64_t lo, hi;
+};
+encodings encoding_range(std::uint64_t part, std::uint64_t parts) {
+    const std::uint64_t span = (std::uint64_t(1) << 32) / parts;
+    return {part * span, part + 1 == parts ? (std::uint64_t(1) << 32) : (part + 1) * span};
+}
+
 // The correctly rounded float of f(x) (f unary, x float), fast: glibc's double f(x) is within
 // 1 ulp of the exact value (glibc manual, "Known Maximum Errors in Math Functions", x86_64 and
 // aarch64: sin cos tan asin acos atan <= 1 ulp), so where it lies more than 8 double ulps from
@@ -242,8 +251,7 @@ int exhaustive(const char* fname, std::uint64_t stride = 1, std::uint64_t part =
     }
     double mx = 0;
     std::uint64_t over = 0, n = 0;
-    const std::uint64_t span = (std::uint64_t(1) << 32) / parts;
-    const std::uint64_t lo = part * span, hi = part + 1 == parts ? (std::uint64_t(1) << 32) : lo + span;
+    const auto [lo, hi] = encoding_range(part, parts);
     for (std::uint64_t b = lo; b < hi; b += stride) {
         const float x = std::bit_cast<float>(static_cast<std::uint32_t>(b));
         if (!std::isfinite(x)) continue;
@@ -328,8 +336,7 @@ int exhaustive_unit(const char* uname, std::uint64_t stride, std::uint64_t part,
     const unsigned long u = deg ? 360 : 1;
     const char* names[3] = {deg ? "sin_deg" : "sin_turn", deg ? "cos_deg" : "cos_turn", deg ? "tan_deg" : "tan_turn"};
     std::uint64_t over[3] = {0, 0, 0}, n = 0;
-    const std::uint64_t span = (std::uint64_t(1) << 32) / parts;
-    const std::uint64_t lo = part * span, hi = part + 1 == parts ? (std::uint64_t(1) << 32) : lo + span;
+    const auto [lo, hi] = encoding_range(part, parts);
     for (std::uint64_t b = lo; b < hi; b += stride) {
         const float x = std::bit_cast<float>(static_cast<std::uint32_t>(b));
         if (!std::isfinite(x)) continue;
@@ -365,8 +372,7 @@ int exhaustive_trig_int(const char* fname, std::uint64_t part, std::uint64_t par
     int f = 0;
     while (std::strcmp(fname, names[f]) != 0) ++f;
     std::uint64_t n = 0, differ = 0, undecided = 0;
-    const std::uint64_t span = (std::uint64_t(1) << 32) / parts;
-    const std::uint64_t lo = part * span, hi = part + 1 == parts ? (std::uint64_t(1) << 32) : lo + span;
+    const auto [lo, hi] = encoding_range(part, parts);
     for (std::uint64_t b = lo; b < hi; ++b) {
         const float x = std::bit_cast<float>(static_cast<std::uint32_t>(b));
         if (!std::isfinite(x)) continue;
@@ -404,8 +410,7 @@ int exhaustive_unit_int(const char* uname, std::uint64_t part, std::uint64_t par
     const char* names[3] = {turns ? "sin_turn_int" : "sin_deg_int", turns ? "cos_turn_int" : "cos_deg_int",
                             turns ? "tan_turn_int" : "tan_deg_int"};
     std::uint64_t n = 0, differ[3] = {0, 0, 0};
-    const std::uint64_t span = (std::uint64_t(1) << 32) / parts;
-    const std::uint64_t lo = part * span, hi = part + 1 == parts ? (std::uint64_t(1) << 32) : lo + span;
+    const auto [lo, hi] = encoding_range(part, parts);
     for (std::uint64_t b = lo; b < hi; ++b) {
         const float x = std::bit_cast<float>(static_cast<std::uint32_t>(b));
         if (!std::isfinite(x)) continue;
