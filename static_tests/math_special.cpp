@@ -178,6 +178,15 @@ static_assert(cxform::atan2(0x1.8p-148f, 2.0f) == 0x1p-149f);
 static_assert(cxform::atan2(-0x1.8p-148f, 2.0f) == -0x1p-149f);
 static_assert(cxform::atan2(0x1p-149f, 2.0f) == 0.0f);  // 2^-150: the midpoint below 2^-149
 
+// double sin, cos and tan are correctly rounded in constant expressions too (math/trig.hpp):
+// three of CORE-MATH's binary64 hard cases where the fast path's rounding test fails and the
+// accurate path (math/detail/trig_accurate.hpp) decides, with MPFR's correctly rounded values
+// (the fast path's sum would round to the neighbour: ...88e, ...f96 and ...f97).
+static_assert(cxform::sin(0x1.005023d32fee5p+1) == 0x1.d109ad145c88fp-1);
+static_assert(cxform::cos(0x1.0346a25a58d14p-20) == 0x1.fffffffffef97p-1);
+static_assert(cxform::tan(0x1.07ab3a02f73c2p-4) == 0x1.08089d991cf96p-4);
+static_assert(cxform::sincos(-0x1.005023d32fee5p+1).sin == -0x1.d109ad145c88fp-1);
+
 // The integer float path of targets without a double FPU (math/detail/float_trig_int.hpp) gives
 // the double path's (correctly rounded) bits in constant expressions too.
 constexpr bool integer_path_agrees(float x) {
@@ -197,9 +206,9 @@ static_assert(integer_path_agrees(0.5f) && integer_path_agrees(-3.0f) && integer
 static_assert(integer_path_agrees(0x1.921fb6p+0f) && integer_path_agrees(-0x1.33333p+13f));
 static_assert(integer_path_agrees(0x1p-10f) && integer_path_agrees(1e30f) && integer_path_agrees(-45.0f));
 
-// The cost proof: 16384 sines in ONE constant expression within Clang's default
-// -fconstexpr-steps (1,048,576): about 50 steps per sine, loop included.
-constexpr std::size_t table_size = 16384;
+// The cost proof: 40,000 sines in ONE constant expression within Clang's default
+// -fconstexpr-steps (1,048,576): about 25.5 steps per sine, loop included (docs/math.md).
+constexpr std::size_t table_size = 40000;
 constexpr auto sine_table = [] {
     std::array<double, table_size> t{};
     for (std::size_t i = 0; i < table_size; ++i)
@@ -208,6 +217,7 @@ constexpr auto sine_table = [] {
 }();
 static_assert(sine_table[0] == 0.0 && sine_table[table_size / 4] == 1.0 &&
               sine_table[3 * table_size / 4] == -1.0);
-static_assert(within_ulps(sine_table[table_size / 8], 0x1.6a09e667f3bcdp-1, 1));
+// sin(fl(pi/4)) correctly rounded (MPFR; sqrt(1/2) itself rounds to ...bcd).
+static_assert(sine_table[table_size / 8] == 0x1.6a09e667f3bccp-1);
 
 }  // namespace

@@ -138,6 +138,17 @@ TEST_CASE("math: float atan2 is correctly rounded at run time where double round
     CHECK(cxform::atan2(opaque(-0x1.8p-148f), opaque(2.0f)) == -0x1p-149f);
 }
 
+TEST_CASE("math: double sin, cos, tan are correctly rounded at run time where the fast path cannot decide", "[math]") {
+    // static_tests/math_special.cpp holds the same cases in constant expressions; the values are
+    // MPFR's (CORE-MATH's hard cases; tests/math_mpfr checks ~2,000 per function against MPFR).
+    CHECK(cxform::sin(opaque(0x1.005023d32fee5p+1)) == 0x1.d109ad145c88fp-1);
+    CHECK(cxform::sin(opaque(-0x1.005023d32fee5p+1)) == -0x1.d109ad145c88fp-1);
+    CHECK(cxform::cos(opaque(0x1.0346a25a58d14p-20)) == 0x1.fffffffffef97p-1);
+    CHECK(cxform::tan(opaque(0x1.07ab3a02f73c2p-4)) == 0x1.08089d991cf96p-4);
+    CHECK(cxform::sincos(opaque(0x1.005023d32fee5p+1)).sin == 0x1.d109ad145c88fp-1);
+    CHECK(cxform::sincos(opaque(0x1.0346a25a58d14p-20)).cos == 0x1.fffffffffef97p-1);
+}
+
 TEST_CASE("math: bit tools at run time agree with the C library exactly", "[math]") {
     auto rng = cxform_test::make_rng(7);
     std::uniform_real_distribution<double> d(-1e6, 1e6);

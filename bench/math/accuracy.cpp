@@ -12,6 +12,8 @@
 //                                           functions (targets without a double FPU) vs the double path
 //   math_accuracy --exhaustive-float deg_int|turn_int <part> <parts>   the same in degrees, turns
 //   math_accuracy --atan2-dd-error <n>      the float atan2's double-double paths against MPFR
+//   math_accuracy --trig-fast-error <n>     double sin/cos/tan: the fast path's and the accurate
+//                                           path's errors against MPFR, and the fallback rate
 //   math_accuracy --double-cr <fn> <dir> <n>  double: a hard-to-round list (dir/<fn>.wc) and n
 //                                           random inputs against the correctly rounded value
 #include <cxform/angle.hpp>
@@ -431,6 +433,15 @@ int exhaustive_unit_int(const char* uname, std::uint64_t part, std::uint64_t par
     return differ[0] + differ[1] + differ[2] == 0 ? 0 : 1;
 }
 
+// |(a.hi + a.lo) - exact| / |exact|, with t as scratch (t at least 107 bits more than exact needs).
+double relative_error(cxform::detail::dd<double> a, mpfr_t exact, mpfr_t t) {
+    mpfr_set_d(t, a.hi, MPFR_RNDN);
+    mpfr_add_d(t, t, a.lo, MPFR_RNDN);
+    mpfr_sub(t, t, exact, MPFR_RNDN);
+    mpfr_div(t, t, exact, MPFR_RNDN);
+    return std::fabs(mpfr_get_d(t, MPFR_RNDN));
+}
+
 // The float atan2's two double-double paths (math/inverse_trig.hpp, atan2_float) against MPFR at
 // 400 bits on n random float pairs of each kind (all encodings; quotients near 1; tiny and huge
 // quotients; x < 0): the largest relative error of the fast path (atan_ratio, pi_minus), which
@@ -443,13 +454,7 @@ int atan2_dd_error(long n) {
     long runs = 0, fallbacks = 0;
     mpfr_t e, t, h;
     mpfr_inits2(400, e, t, h, static_cast<mpfr_ptr>(nullptr));
-    auto rel = [&](dd<double> a) {
-        mpfr_set_d(t, a.hi, MPFR_RNDN);
-        mpfr_add_d(t, t, a.lo, MPFR_RNDN);
-        mpfr_sub(t, t, e, MPFR_RNDN);
-        mpfr_div(t, t, e, MPFR_RNDN);
-        return std::fabs(mpfr_get_d(t, MPFR_RNDN));
-    };
+    auto rel = [&](dd<double> a) { return relative_error(a, e, t); };
     for (int kind = 0; kind < 4; ++kind)
         for (long i = 0; i < n; ++i) {
             float y = std::bit_cast<float>(static_cast<std::uint32_t>(g()) & 0x7fffffffu);
@@ -477,6 +482,73 @@ int atan2_dd_error(long n) {
                 "accurate path 2^%.2f; accurate path taken %ld times\n", runs, std::log2(worst_fast),
                 std::log2(atan2_float_fast_bound), std::log2(worst_accurate), fallbacks);
     return worst_fast < atan2_float_fast_bound / 2 && worst_accurate < 0x1p-100 ? 0 : 1;
+}
+
+// The double sin/cos/tan fast path (math/trig.hpp: reduction + sin_cos_table_kernel) and accurate
+// path (math/detail/trig_accurate.hpp) against MPFR at 600 bits, on n inputs of each kind
+// (|x| <= pi/4; [0, 2pi); uniform over the encodings below 2^20 pi/2 (Cody-Waite); near multiples
+// of pi/2 (cancellation); uniform over all encodings): the largest relative error of the fast
+// path, which must stay below half its rounding-test bound (sin_cos_fast_bound, tan_fast_bound:
+// their proofs leave that much room),
+// of the 192-bit accurate path (below 2^-182), and how often the test sends a call to the
+// accurate path.
+int trig_fast_error(long n) {
+    using namespace cxform::detail;
+    std::mt19937_64 g(20261221);
+    double worst[3] = {}, worst_wide = 0;
+    long runs = 0, fallbacks[3] = {};
+    mpfr_t e, t;
+    mpfr_inits2(600, e, t, static_cast<mpfr_ptr>(nullptr));
+    auto rel_dd = [&](dd<double> a) { return relative_error(a, e, t); };
+    auto rel_wide = [&](const wide_float& w) {
+        cxform_mpfr::set_wide(t, w);
+        mpfr_sub(t, t, e, MPFR_RNDN);
+        mpfr_div(t, t, e, MPFR_RNDN);
+        return std::fabs(mpfr_get_d(t, MPFR_RNDN));
+    };
+    const double pio2 = 1.5707963267948966;
+    for (int kind = 0; kind < 5; ++kind)
+        for (long i = 0; i < n; ++i) {
+            double x = 0;
+            if (kind == 0) x = std::uniform_real_distribution<double>(-0.78539816339744828, 0.78539816339744828)(g);
+            if (kind == 1) x = std::uniform_real_distribution<double>(0, 6.283185307179586)(g);
+            if (kind == 2) x = std::bit_cast<double>(g() % std::bit_cast<std::uint64_t>(0x1p20 * pio2));
+            if (kind == 3) x = std::nextafter(static_cast<double>(g() % (1u << 20) + 1) * pio2, (g() & 1) ? 0.0 : 1e300);
+            if (kind == 4) x = std::bit_cast<double>(g() & 0x7fffffffffffffffull);
+            if (!std::isfinite(x) || std::fabs(x) < 0x1p-27) continue;
+            const double ax = std::fabs(x);
+            const reduced<double> r = ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0} : reduce(ax);
+            const wide_reduced wr = ax <= 0.78539816339744830961 ? wide_reduced{to_wide(ax), 0} : reduce_wide(ax);
+            for (int f = 0; f < 3; ++f) {
+                mpfr_set_d(t, ax, MPFR_RNDN);
+                if (f == 0) mpfr_sin(e, t, MPFR_RNDN);
+                if (f == 1) mpfr_cos(e, t, MPFR_RNDN);
+                if (f == 2) mpfr_tan(e, t, MPFR_RNDN);
+                const dd<double> k = f == 2 ? tan_table(r.q, r.hi, r.lo)
+                                   : sin_cos_table_kernel(r.hi, r.lo, r.q + f);
+                worst[f] = std::max(worst[f], rel_dd(k));
+                fallbacks[f] += !rounds_clearly(k, f == 2 ? tan_fast_bound : sin_cos_fast_bound);
+                const int q = wr.q + (f == 1);
+                wide_float w;
+                if (f == 2) {
+                    const wide_float s = wide_sin_cos(wr.r, false), c = wide_sin_cos(wr.r, true);
+                    w = (q & 1) ? -(c / s) : s / c;
+                } else {
+                    w = wide_sin_cos(wr.r, (q & 1) != 0);
+                    if (q & 2) w = -w;
+                }
+                worst_wide = std::max(worst_wide, rel_wide(w));
+            }
+            ++runs;
+        }
+    mpfr_clears(e, t, static_cast<mpfr_ptr>(nullptr));
+    std::printf("double sin/cos/tan, %ld inputs: fast path max relative error sin 2^%.2f, cos 2^%.2f (bound "
+                "2^%.0f), tan 2^%.2f (bound 2^%.0f); accurate path 2^%.2f; accurate path taken sin %ld, cos %ld, "
+                "tan %ld times\n", runs, std::log2(worst[0]), std::log2(worst[1]), std::log2(sin_cos_fast_bound),
+                std::log2(worst[2]), std::log2(tan_fast_bound), std::log2(worst_wide), fallbacks[0], fallbacks[1],
+                fallbacks[2]);
+    return worst[0] < sin_cos_fast_bound / 2 && worst[1] < sin_cos_fast_bound / 2 &&
+                   worst[2] < tan_fast_bound / 2 && worst_wide < 0x1p-182 ? 0 : 1;
 }
 
 // Double correct rounding, measured (issue 13's proof for double): every input of the public
@@ -552,6 +624,7 @@ int double_cr(const char* fname, const char* dir, long n_random) {
 
 int main(int argc, char** argv) {
     if (argc == 3 && std::strcmp(argv[1], "--atan2-dd-error") == 0) return atan2_dd_error(std::atol(argv[2]));
+    if (argc == 3 && std::strcmp(argv[1], "--trig-fast-error") == 0) return trig_fast_error(std::atol(argv[2]));
     if (argc == 5 && std::strcmp(argv[1], "--double-cr") == 0)
         return double_cr(argv[2], argv[3], std::atol(argv[4]));
     if (argc == 5 && std::strcmp(argv[1], "--exhaustive-float") == 0 &&

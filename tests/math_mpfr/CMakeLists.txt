@@ -19,6 +19,15 @@ foreach(line IN LISTS atan2f_lines)
     endif()
 endforeach()
 file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/atan2f_hard.inc" CONTENT "${atan2f_inc}")
+# The first 64 binary64 sin, cos and tan hard cases, for the compile-time table (about half of
+# them take the accurate path, ~10,000 Clang steps and ~10 ms of GCC each).
+foreach(f sin cos tan)
+    file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/hard_cases/${f}.txt" lines REGEX "^[^#]")
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/hard_cases/${f}.txt")
+    list(SUBLIST lines 0 64 lines)
+    list(JOIN lines ",\n" inc)
+    file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/${f}_hard.inc" CONTENT "${inc}\n")
+endforeach()
 add_executable(cxform_math_mpfr math_mpfr.cpp)
 target_include_directories(cxform_math_mpfr PRIVATE "${CXFORM_MPFR_INCLUDE}" "${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(cxform_math_mpfr PRIVATE cxform::cxform cxform_warnings

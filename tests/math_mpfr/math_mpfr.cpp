@@ -125,6 +125,89 @@ constexpr std::array<float, atan2f_hard_n> atan2f_hard_ct = [] {
     return r;
 }();
 
+// wide_float (math/detail/wide_float.hpp), the accurate paths' arithmetic, against MPFR at 800
+// bits on random operands (mixed exponents, and near-cancelling pairs): a + b within 2^-191 |a + b|
+// + 2^-255 (|a| + |b|), a b and a / n within 2^-191, a / b within 2^-186, and the rounding to
+// double and float equal to MPFR's (ties to even, subnormals and overflow included).
+void wide_float_checks() {
+    using cxform::detail::wide_float;
+    std::mt19937_64 g(20261221);
+    auto random_wide = [&g](int emin, int emax) {
+        return wide_float{{g() | (std::uint64_t(1) << 63), g(), g()},
+                          emin + static_cast<int>(g() % static_cast<std::uint64_t>(emax - emin + 1)), (g() & 1) != 0};
+    };
+    mpfr_t a, b, r, e, bound, side;
+    mpfr_inits2(800, a, b, r, e, bound, side, static_cast<mpfr_ptr>(nullptr));
+    long bad = 0, n = 0;
+    // |got - exact| <= 2^k |scale| (+ 2^k2 |scale2|)
+    auto within = [&](const wide_float& got, mpfr_t exact, int k, mpfr_t scale) {
+        cxform_mpfr::set_wide(r, got);
+        mpfr_sub(r, r, exact, MPFR_RNDN);
+        mpfr_abs(r, r, MPFR_RNDN);
+        mpfr_abs(bound, scale, MPFR_RNDN);
+        mpfr_mul_2si(bound, bound, k, MPFR_RNDN);
+        return mpfr_lessequal_p(r, bound) != 0;
+    };
+    for (int i = 0; i < 200000; ++i) {
+        wide_float x = random_wide(-120, 120), y = random_wide(-120, 120);
+        if (i % 4 == 1) {  // near cancellation: same exponent, opposite sign, close mantissas
+            y = x;
+            y.neg = !x.neg;
+            y.m[2] = g();
+            if (i % 8 == 1) y.m[1] = g();
+        }
+        cxform_mpfr::set_wide(a, x);
+        cxform_mpfr::set_wide(b, y);
+        mpfr_add(e, a, b, MPFR_RNDN);  // exact at 800 bits
+        mpfr_abs(side, a, MPFR_RNDN);
+        mpfr_abs(r, b, MPFR_RNDN);
+        mpfr_add(side, side, r, MPFR_RNDN);
+        mpfr_mul_2si(side, side, -64, MPFR_RNDN);  // 2^-255 (|a| + |b|) = 2^-191 (2^-64 (|a| + |b|))
+        mpfr_abs(r, e, MPFR_RNDN);
+        mpfr_add(side, side, r, MPFR_RNDN);
+        bad += !within(x + y, e, -191, side);
+        mpfr_mul(e, a, b, MPFR_RNDN);
+        bad += !within(x * y, e, -191, e);
+        const auto d = static_cast<std::uint32_t>(g() % 0xffffffffu + 1);
+        mpfr_div_ui(e, a, d, MPFR_RNDN);
+        bad += !within(x / d, e, -191, e);
+        mpfr_div(e, a, b, MPFR_RNDN);
+        bad += !within(x / y, e, -186, e);
+        // Rounding: wide exponents (subnormals, overflow), and exact ties every 16th time.
+        wide_float z = random_wide(-1160, 1030);
+        if (i % 16 == 0) z.m[0] = (z.m[0] & ~std::uint64_t(0x7ff)) | 0x400, z.m[1] = z.m[2] = 0;
+        if (i % 16 == 8) z.m[0] = (z.m[0] & ~std::uint64_t(0xffffffffff)) | 0x8000000000, z.m[1] = z.m[2] = 0;
+        cxform_mpfr::set_wide(a, z);
+        bad += !same_bits(cxform::detail::to_nearest<double>(z), mpfr_get_d(a, MPFR_RNDN));
+        bad += !same_bits(cxform::detail::to_nearest<float>(z), mpfr_get_flt(a, MPFR_RNDN));
+        n += 6;
+    }
+    mpfr_clears(a, b, r, e, bound, side, static_cast<mpfr_ptr>(nullptr));
+    if (bad != 0 && failures++ < 20) std::printf("FAIL wide_float: %ld of %ld results outside their bounds\n", bad, n);
+    std::printf("wide_float: %ld results, %ld outside their bounds\n", n, bad);
+}
+
+// The first 64 binary64 sin, cos and tan hard cases (CMake copies them from hard_cases/),
+// evaluated in constant expressions: correctly rounded at compile time too.
+constexpr double sin_hard[] = {
+#include "sin_hard.inc"
+};
+constexpr double cos_hard[] = {
+#include "cos_hard.inc"
+};
+constexpr double tan_hard[] = {
+#include "tan_hard.inc"
+};
+template <std::size_t N, class F>
+constexpr std::array<double, N> evaluate(const double (&x)[N], F f) {
+    std::array<double, N> r{};
+    for (std::size_t i = 0; i < N; ++i) r[i] = f(x[i]);
+    return r;
+}
+constexpr auto sin_hard_ct = evaluate(sin_hard, [](double x) { return cxform::sin(x); });
+constexpr auto cos_hard_ct = evaluate(cos_hard, [](double x) { return cxform::cos(x); });
+constexpr auto tan_hard_ct = evaluate(tan_hard, [](double x) { return cxform::tan(x); });
+
 // Reads a hard-case file: one input per line (`y,x` for atan2), `#` comments; "nan", "inf" and
 // signed zeros as strtod spells them.
 std::vector<std::vector<double>> read_cases(const std::string& path) {
@@ -152,8 +235,9 @@ std::vector<std::vector<double>> read_cases(const std::string& path) {
     return out;
 }
 
-// The hard-case subset: float atan2 correctly rounded (run time, and compile time above), the
-// binary64 functions within 1 ulp, with the count not correctly rounded printed.
+// The hard-case subset: float atan2 and double sin, cos, tan correctly rounded (run time, and
+// compile time above), the other binary64 functions within 1 ulp, with the count not correctly
+// rounded printed.
 void hard_cases(const std::string& dir) {
     {
         const auto cases = read_cases(dir + "/atan2f.txt");
@@ -189,7 +273,18 @@ void hard_cases(const std::string& dir) {
         std::printf("float  atan2  hard cases: %ld results (%zu of them compile-time), %ld not correctly rounded\n",
                     n, atan2f_hard_n, wrong);
     }
+    for (fn f : {fn::sin, fn::cos, fn::tan}) {
+        const double* x = f == fn::sin ? sin_hard : f == fn::cos ? cos_hard : tan_hard;
+        const auto& ct = f == fn::sin ? sin_hard_ct : f == fn::cos ? cos_hard_ct : tan_hard_ct;
+        for (std::size_t i = 0; i < ct.size(); ++i) {
+            const double cr = cxform_mpfr::correctly_rounded(f, x[i], 0.0);
+            if (!same_bits(ct[i], cr) && failures++ < 20)
+                std::printf("FAIL hard double %s(%a) in a constant expression = %a, correctly rounded %a\n",
+                            name(f).data(), x[i], ct[i], cr);
+        }
+    }
     for (fn f : {fn::sin, fn::cos, fn::tan, fn::asin, fn::acos, fn::atan, fn::atan2}) {
+        const bool must_round_correctly = f == fn::sin || f == fn::cos || f == fn::tan;
         const auto cases = read_cases(dir + "/" + std::string(name(f)) + ".txt");
         long n = 0, not_cr = 0;
         double mx = 0;
@@ -210,6 +305,8 @@ void hard_cases(const std::string& dir) {
                 const double e = cxform_mpfr::ulp_error(f, got, p[1], p[0]);
                 ++n;
                 not_cr += !same_bits(got, cr);
+                if (must_round_correctly && !same_bits(got, cr) && failures++ < 20)
+                    std::printf("FAIL hard double %s(%a) = %a, correctly rounded %a\n", name(f).data(), p[1], got, cr);
                 if (e > mx) mx = e;
                 if (e > 1.0 && failures++ < 20)
                     std::printf("FAIL hard double %s(%a, %a): %.3f ulp\n", name(f).data(), p[0], p[1], e);
@@ -234,6 +331,7 @@ int main(int argc, char** argv) {
     suite<float>("float", n);
     suite<double>("double", n);
     suite<long double>("long double", n);
+    wide_float_checks();
     hard_cases(argc > 2 ? argv[2] : "hard_cases");
     std::printf("%d failures\n", failures);
     return failures == 0 ? 0 : 1;

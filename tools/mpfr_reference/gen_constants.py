@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Generates include/cxform/math/detail/constants.hpp: the split pi/2 chains for Cody-Waite
-reduction, the bits of 2/pi for Payne-Hanek, and the hi/lo tables of the inverse-trig kernel,
+reduction, the bits of 2/pi for Payne-Hanek, the hi/lo tables of the inverse-trig kernel and of
+double's correctly rounded sine and cosine,
 for double (53-bit), x87 long double (64-bit) and IEEE binary128 long double (113-bit, AArch64 and
 RISC-V Linux). Exact rational arithmetic on 20000-bit
 approximations of pi (mpmath); every printed constant is an exact dyadic rational.
@@ -120,6 +121,27 @@ def main():
     print("\n// floor(pi/2 * 2^191), big-endian 32-bit limbs (binary128's Payne-Hanek).")
     print("inline constexpr std::uint32_t pio2_bits192[6] = {" +
           ", ".join(f"0x{x:08x}u" for x in ql) + "};")
+    # sin(i/256) and cos(i/256), i = 0..201 (|x| <= pi/4 (1 + 2^-20) rounds to i <= 201): each
+    # as hi + lo (the leading term of double's sine/cosine fast path, trig_kernels.hpp,
+    # sin_cos_table_kernel) and as a 27-bit head + the rounded rest (the factor of its exact
+    # product with a 26-bit head of h).
+    n = 202
+    print("\n// sin(i/256), cos(i/256) for i = 0..201: {sin_hi, sin_lo, cos_hi, cos_lo, sin_27, sin_rest,")
+    print("// cos_27, cos_rest}: hi rounded to nearest and lo the rounded rest (|error| <= 2^-106")
+    print("// relative); a 27-bit head and the rounded rest (|error| <= 2^-80 relative).")
+    print(f"inline constexpr double sin_cos_table[{n}][8] = {{")
+    for i in range(n):
+        a = mpmath.mpf(i) / 256
+        row, heads = [], []
+        for v in (mpmath.sin(a), mpmath.cos(a)):
+            hi = round_bits(v, 53)
+            lo = round_bits(v - val(hi), 53)
+            row += [lit(hi, ""), lit(lo, "")]
+            h27 = round_bits(v, 27)
+            rest = round_bits(v - val(h27), 53)
+            heads += [lit(h27, ""), lit(rest, "")]
+        print("    {" + ", ".join(row + heads) + "},")
+    print("};")
     print("\n}  // namespace cxform::detail")
 
 

@@ -24,6 +24,21 @@ void set(mpfr_t r, T x) {
     else mpfr_set_d(r, static_cast<double>(x), MPFR_RNDN);
 }
 
+// r = w exactly (r must hold 192 bits) for a cxform::detail::wide_float-like w: limbs m[0..2]
+// (most significant first), exponent e, sign neg; the value (-1)^neg m 2^(e - 191).
+template <class W>
+void set_wide(mpfr_t r, const W& w) {
+    mpz_t z;
+    mpz_init(z);
+    for (int i = 0; i < 3; ++i) {
+        mpz_mul_2exp(z, z, 64);
+        mpz_add_ui(z, z, static_cast<unsigned long>(w.m[i]));
+    }
+    mpfr_set_z_2exp(r, z, w.e - 191, MPFR_RNDN);
+    mpz_clear(z);
+    if (w.neg) mpfr_neg(r, r, MPFR_RNDN);
+}
+
 // f(x[, y]) rounded once to r's precision (x, y exact, held at `prec` bits); for atan2, x and y
 // are the point: atan2(y, x). Returns MPFR's ternary value (the sign of r - exact).
 template <class T>

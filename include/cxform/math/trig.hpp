@@ -13,6 +13,7 @@
 #include "detail/fp.hpp"
 #include "detail/overloads.hpp"
 #include "detail/reduce.hpp"
+#include "detail/trig_accurate.hpp"
 #include "detail/trig_kernels.hpp"
 
 CXFORM_FP_BEGIN
@@ -105,6 +106,98 @@ constexpr sincos_result<T> sincos_impl(T x) noexcept {
     return {x < T(0) ? -sv : sv, c.hi + c.lo};
 }
 
+// double: correctly rounded. The fast path (sin_cos_table_kernel, within 2^-68.9 with the
+// reduction) decides when rounds_clearly says so, the accurate path (trig_accurate.hpp) otherwise.
+// Plain overloads rather than branches of the templates, for Clang's constexpr step count.
+
+/// Ziv's rounding test: true when every value within rel |hi| of hi + lo rounds to the same
+/// double as hi + lo, so that, f(x) being that close, hi + lo is f(x) correctly rounded. rel is
+/// a power of two above the proved error bound by more than the 2^-106 |hi| that lo +- rel |hi|
+/// may lose to rounding (|lo| <= 2^-53 |hi|). The macro is the same test as an expression, for
+/// the functions below (a call costs Clang two constexpr steps).
+#define CXFORM_DETAIL_ROUNDS_CLEARLY(k, rel)                                                       \
+    ((k).hi + ((k).lo + (rel) * ((k).hi < 0.0 ? -(k).hi : (k).hi)) <=                              \
+         (k).hi + ((k).lo - (rel) * ((k).hi < 0.0 ? -(k).hi : (k).hi)) &&                          \
+     (k).hi + ((k).lo + (rel) * ((k).hi < 0.0 ? -(k).hi : (k).hi)) >=                              \
+         (k).hi + ((k).lo - (rel) * ((k).hi < 0.0 ? -(k).hi : (k).hi)))
+constexpr bool rounds_clearly(dd<double> k, double rel) noexcept {
+    return CXFORM_DETAIL_ROUNDS_CLEARLY(k, rel);
+}
+
+// The fast paths' error bounds for rounds_clearly: the kernel's 2^-69.4 (trig_kernels.hpp,
+// sin_cos_table_kernel) plus the reduction's 2^-70.6 (reduce_medium: each stage is kept only
+// when its result has 17 bits more than double), times at most 1 for sin and cos and pi/2 for
+// tan: sin, cos 2^-68.9; tan (two kernels, one dd_div within 2^-100) 2^-67.97. Measured:
+// `math_accuracy --trig-fast-error` (docs/math.md).
+inline constexpr double sin_cos_fast_bound = 0x1p-68;
+inline constexpr double tan_fast_bound = 0x1p-67;
+
+/// tan of q pi/2 + hi + lo from the table kernels: s/c or -c/s divided in double-double.
+constexpr dd<double> tan_table(int q, double hi, double lo) noexcept {
+    const sin_cos_dd k = sin_cos_table_pair(hi, lo);
+    return (q & 1) ? dd_div(-k.cos, k.sin) : dd_div(k.sin, k.cos);
+}
+
+constexpr double sin_impl(double x) noexcept {
+    const double ax = x < 0.0 ? -x : x;
+    if (!(ax <= (std::numeric_limits<double>::max)()) || ax < trig_tiny<double>)
+        return ax < trig_tiny<double> ? x : std::numeric_limits<double>::quiet_NaN();
+    const reduced<double> r = ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0}
+                            : ax <= medium_limit<double>  ? reduce_medium(ax)
+                                                          : reduce_huge(ax);
+    const dd<double> k = sin_cos_table_kernel(r.hi, r.lo, r.q);
+    return CXFORM_DETAIL_ROUNDS_CLEARLY(k, sin_cos_fast_bound)
+               ? (x < 0.0 ? -(k.hi + k.lo) : k.hi + k.lo)
+               : trig_accurate(x, trig_fn::sin);
+}
+
+constexpr double cos_impl(double x) noexcept {
+    const double ax = x < 0.0 ? -x : x;
+    if (!(ax <= (std::numeric_limits<double>::max)()) || ax < trig_tiny<double>)
+        return ax < trig_tiny<double> ? 1.0 : std::numeric_limits<double>::quiet_NaN();
+    const reduced<double> r = ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0}
+                            : ax <= medium_limit<double>  ? reduce_medium(ax)
+                                                          : reduce_huge(ax);
+    const dd<double> k = sin_cos_table_kernel(r.hi, r.lo, r.q + 1);
+    return CXFORM_DETAIL_ROUNDS_CLEARLY(k, sin_cos_fast_bound) ? k.hi + k.lo
+                                                              : trig_accurate(x, trig_fn::cos);
+}
+
+constexpr double tan_impl(double x) noexcept {
+    const double ax = x < 0.0 ? -x : x;
+    if (!(ax <= (std::numeric_limits<double>::max)()) || ax < trig_tiny<double>)
+        return ax < trig_tiny<double> ? x : std::numeric_limits<double>::quiet_NaN();
+    const reduced<double> r = ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0}
+                            : ax <= medium_limit<double>  ? reduce_medium(ax)
+                                                          : reduce_huge(ax);
+    const dd<double> t = tan_table(r.q, r.hi, r.lo);
+    return CXFORM_DETAIL_ROUNDS_CLEARLY(t, tan_fast_bound)
+               ? (x < 0.0 ? -(t.hi + t.lo) : t.hi + t.lo)
+               : trig_accurate(x, trig_fn::tan);
+}
+
+constexpr sincos_result<double> sincos_impl(double x) noexcept {
+    const double ax = x < 0.0 ? -x : x;
+    if (!(ax <= (std::numeric_limits<double>::max)()) || ax < trig_tiny<double>)
+        return ax < trig_tiny<double>
+                   ? sincos_result<double>{x, 1.0}
+                   : sincos_result<double>{std::numeric_limits<double>::quiet_NaN(),
+                                           std::numeric_limits<double>::quiet_NaN()};
+    const reduced<double> r = ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0}
+                            : ax <= medium_limit<double>  ? reduce_medium(ax)
+                                                          : reduce_huge(ax);
+    const sin_cos_dd k = sin_cos_table_pair(r.hi, r.lo);
+    const dd<double> s0 = (r.q & 1) ? k.cos : k.sin, c0 = (r.q & 1) ? -k.sin : k.cos,
+                     s = (r.q & 2) ? -s0 : s0, c = (r.q & 2) ? -c0 : c0;
+    const double sv = CXFORM_DETAIL_ROUNDS_CLEARLY(s, sin_cos_fast_bound)
+                          ? s.hi + s.lo
+                          : trig_accurate(ax, trig_fn::sin),
+                 cv = CXFORM_DETAIL_ROUNDS_CLEARLY(c, sin_cos_fast_bound)
+                          ? c.hi + c.lo
+                          : trig_accurate(ax, trig_fn::cos);
+    return {x < 0.0 ? -sv : sv, cv};
+}
+
 // The float inputs whose double evaluation rounds to the wrong float (float_rounding.hpp), with
 // the correctly rounded results: every one of the 2^32 inputs was checked by
 // `bench/math/exhaustive_float.sh BUILD sin cos tan` (docs/math.md).
@@ -127,9 +220,12 @@ inline constexpr std::array<float_correction, 0> tan_float_corrections{};
 /// sin x, x in radians. float: correctly rounded (evaluated in double and rounded once, with
 /// the inputs where that rounds the wrong way corrected: float_rounding.hpp; every float input
 /// checked; at run time on targets without a double FPU, in integers with the same bits:
-/// float_trig_int.hpp). double and long double: error <= 1 ulp over the whole finite range (exact
-/// Payne–Hanek reduction beyond 2^20 pi/2). sin(±0) = ±0, sin(±inf) = sin(NaN) = NaN. Measured
-/// errors against MPFR and Clang constexpr steps per call: docs/math.md.
+/// float_trig_int.hpp). double: correctly rounded over the whole finite range (a fast path with
+/// a proved error bound and Ziv's rounding test, an accurate path in 192-bit integer arithmetic
+/// when the test fails). long double: error <= 1 ulp (exact Payne–Hanek reduction beyond
+/// 2^23 pi/2, x87).
+/// sin(±0) = ±0, sin(±inf) = sin(NaN) = NaN. Measured errors against MPFR and Clang constexpr
+/// steps per call: docs/math.md.
 template <ieee_floating T>
 [[nodiscard]] constexpr T sin(T x) noexcept {
     // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
@@ -145,7 +241,7 @@ template <ieee_floating T>
         return static_cast<T>(detail::sin_impl(static_cast<detail::eval_t<T>>(x)));
 }
 
-/// cos x, x in radians. float: correctly rounded (as sin). double and long double: error
+/// cos x, x in radians. float and double: correctly rounded (as sin). long double: error
 /// <= 1 ulp over the whole finite range (measured: docs/math.md). cos(±0) = 1,
 /// cos(±inf) = cos(NaN) = NaN.
 template <ieee_floating T>
@@ -164,7 +260,7 @@ template <ieee_floating T>
 }
 
 /// tan x, x in radians: sin/cos of the reduced argument divided in double precision of T.
-/// float: correctly rounded (as sin); double and long double: error <= 1 ulp (measured:
+/// float and double: correctly rounded (as sin); long double: error <= 1 ulp (measured:
 /// docs/math.md). tan(±0) = ±0, tan(±inf) = tan(NaN) = NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T tan(T x) noexcept {
@@ -209,5 +305,7 @@ CXFORM_DETAIL_MATH_OVERLOADS(1, cos)
 CXFORM_DETAIL_MATH_OVERLOADS(1, tan)
 
 }  // namespace cxform
+
+#undef CXFORM_DETAIL_ROUNDS_CLEARLY
 
 CXFORM_FP_END

@@ -31,36 +31,36 @@ inline constexpr T medium_limit = digits<T> == 53 ? T(0x1p20) * T(1.570796326794
                                 : digits<T> == 64 ? T(0x1p23L)
                                                   : T(0x1p30L);
 
+/// reduce_medium's rounding constant (1.5 2^(p-1): adding and subtracting it rounds to an
+/// integer) and thresholds: stage k leaves an error ~ax 2^-(k chunk + p); its result is kept
+/// when |y0| is above ax 2^-(k chunk + p - (p + 17)), i.e. relative error below 2^-(p + 17).
+template <class T>
+struct reduction_gaps {
+    static constexpr T magic = T(1.5) * pow2<T>(digits<T> - 1);
+    static constexpr T gap1 = digits<T> == 53 ? T(0x1p-16) : digits<T> == 64 ? T(0x1p-23L) : T(0x1p-63L);
+    static constexpr T gap2 = digits<T> == 53 ? T(0x1p-49) : digits<T> == 64 ? T(0x1p-63L) : T(0x1p-143L);
+};
+
 /// Cody–Waite for 0 <= ax <= medium_limit. Each stage subtracts n * (next chunk), exactly; a
 /// later stage runs only when cancellation has eaten the precision the earlier one delivered
 /// (the error of stage k is ~ax 2^-(chunk k + p), checked against |y0|).
 template <class T>
 constexpr reduced<T> reduce_medium(T ax) noexcept {
-    using C = trig_constants<T>;
-    constexpr T magic = T(1.5) * pow2<T>(digits<T> - 1);
-    // Stage k leaves an error ~ax 2^-(k chunk + p); its result is kept when |y0| is above
-    // ax 2^-(k chunk + p - (p + 17)), i.e. relative error below 2^-(p + 17).
-    constexpr T gap1 = digits<T> == 53 ? T(0x1p-16) : digits<T> == 64 ? T(0x1p-23L) : T(0x1p-63L);
-    constexpr T gap2 = digits<T> == 53 ? T(0x1p-49) : digits<T> == 64 ? T(0x1p-63L) : T(0x1p-143L);
-    const T fn = (CXFORM_MUL(ax, C::two_over_pi) + magic) - magic;
-    T r = ax - CXFORM_MUL(fn, C::pio2_1);
-    T w = CXFORM_MUL(fn, C::pio2_1t);
-    T y0 = r - w;
-    if ((y0 < T(0) ? -y0 : y0) < ax * gap1) {
-        const T t = r;
-        w = CXFORM_MUL(fn, C::pio2_2);
-        r = t - w;
-        w = CXFORM_MUL(fn, C::pio2_2t) - ((t - r) - w);
-        y0 = r - w;
-        if ((y0 < T(0) ? -y0 : y0) < ax * gap2) {
-            const T t2 = r;
-            w = CXFORM_MUL(fn, C::pio2_3);
-            r = t2 - w;
-            w = CXFORM_MUL(fn, C::pio2_3t) - ((t2 - r) - w);
-            y0 = r - w;
-        }
-    }
-    return {y0, (r - y0) - w, static_cast<int>(static_cast<std::int64_t>(fn) & 3)};
+    // (Declarations grouped and no local constants or aliases: each statement is a Clang
+    // constexpr step.)
+    const T fn = (CXFORM_MUL(ax, trig_constants<T>::two_over_pi) + reduction_gaps<T>::magic) -
+                 reduction_gaps<T>::magic,
+            r1 = ax - CXFORM_MUL(fn, trig_constants<T>::pio2_1),
+            w1 = CXFORM_MUL(fn, trig_constants<T>::pio2_1t), y1 = r1 - w1;
+    if (!((y1 < T(0) ? -y1 : y1) < ax * reduction_gaps<T>::gap1))
+        return {y1, (r1 - y1) - w1, static_cast<int>(static_cast<std::int64_t>(fn) & 3)};
+    const int q = static_cast<int>(static_cast<std::int64_t>(fn) & 3);
+    const T a2 = CXFORM_MUL(fn, trig_constants<T>::pio2_2), r2 = r1 - a2,
+            w2 = CXFORM_MUL(fn, trig_constants<T>::pio2_2t) - ((r1 - r2) - a2), y2 = r2 - w2;
+    if (!((y2 < T(0) ? -y2 : y2) < ax * reduction_gaps<T>::gap2)) return {y2, (r2 - y2) - w2, q};
+    const T a3 = CXFORM_MUL(fn, trig_constants<T>::pio2_3), r3 = r2 - a3,
+            w3 = CXFORM_MUL(fn, trig_constants<T>::pio2_3t) - ((r2 - r3) - a3), y3 = r3 - w3;
+    return {y3, (r3 - y3) - w3, q};
 }
 
 /// The exact integer core of Payne–Hanek, for a finite x = M 2^e (M < 2^(32 NM), in 32-bit limbs

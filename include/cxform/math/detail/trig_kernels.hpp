@@ -4,6 +4,7 @@
 // Distributed under the Boost Software License, Version 1.0.
 #pragma once
 
+#include "constants.hpp"
 #include "fp.hpp"
 
 CXFORM_FP_BEGIN
@@ -127,6 +128,93 @@ constexpr dd<T> cos_kernel(T x, T y) noexcept {
                    (CXFORM_MUL(CXFORM_MUL(z, z), tail) - CXFORM_MUL(x, y))};
 }
 
+// (cos h - 1 + h^2/2) / h^4 and (sin h - h) / h^3 in p = h^2 for |h| <= 2^-9: 1/24 - p/720 and
+// -1/6 + p/120 - p^2/5040, each coefficient rounded once (the first terms left out, h^8/8! and
+// h^9/9!, are below 2^-87 and 2^-90 of the result).
+#define CXFORM_COSH_TAIL(M, p) (0x1.5555555555555p-5 - M(p, 0x1.6c16c16c16c17p-10))
+#define CXFORM_SINH_TAIL(M, p) \
+    (-0x1.5555555555555p-3 + M(p, 0x1.1111111111111p-7 - M(p, 0x1.a01a01a01a01ap-13)))
+
+/// double only: sin (q even) or cos (q odd) of x + y, negated when q & 2 (the function of
+/// q pi/2 + x + y), for |x + y| <= pi/4 (1 + 2^-20), |y| <= 2^-52 |x|, as hi + lo within
+/// 2^-69.4 |result| (the rounding test of the correctly rounded functions relies on this
+/// bound). With a = i/256 nearest |x| (sin_cos_table), h = |x| - a (exact: Sterbenz),
+/// |h| <= 2^-9, and (A, B) = (sin a, cos a) or (cos a, -sin a), each with the result's sign:
+///     f(a + h + y') = A + B (h + y') + A (cos h - 1 - y' h) + B (sin h - h - y' h^2/2),
+/// y' = y with the sign of x. B h is formed exactly as B27 h26 (a 27-bit head of B from the
+/// table, h's 26-bit head) plus the small rest; h^2 = h26^2 (exact) + h_tail (h26 + h). (A
+/// split of h at a fixed bit, cheaper, would leave h_tail large against a tiny h at i = 0.) Of
+/// note are only the rounding of the product A (-h26^2/2) (2^-53 |A| h^2/2 <= 2^-72 |A|) and of
+/// the final sum of the low part (the same), and sin h - h, ~h^3/6, formed with ~5 roundings
+/// (5 2^-53 h^2/6 <= 2^-71.3 relative to the result). With |A| <= 2 |result| (sin at i = 1)
+/// that is 2^-70 + 2^-71.3 + 2^-72 plus the table's 2^-80 and the series' 2^-87: below 2^-69.4.
+/// Measured (with the reduction) by `math_accuracy --trig-fast-error`: docs/math.md. One
+/// declaration, so Clang counts two constexpr steps.
+constexpr dd<double> sin_cos_table_kernel(double x, double y, int q) noexcept {
+    const double ax = x < 0.0 ? -x : x, yy = x < 0.0 ? -y : y,
+        fi = (ax * 256.0 + 0x1.8p52) - 0x1.8p52,  // nearest integer to 256 ax
+        h = ax - fi * 0x1p-8,
+        as = (x < 0.0 && (q & 1) == 0) != ((q & 2) != 0) ? -1.0 : 1.0, bs = (q & 1) ? -as : as,
+        a_hi = as * sin_cos_table[static_cast<int>(fi)][2 * (q & 1)],
+        a_lo = as * sin_cos_table[static_cast<int>(fi)][1 + 2 * (q & 1)],
+        b27 = bs * sin_cos_table[static_cast<int>(fi)][6 - 2 * (q & 1)],
+        b_rest = bs * sin_cos_table[static_cast<int>(fi)][7 - 2 * (q & 1)], b = b27 + b_rest,
+        // h = h26 + h_tail (Veltkamp): h26 has 26 bits, |h_tail| <= 2^-27 |h|.
+        th = CXFORM_MUL(134217729.0, h), hh = th - (th - h), hl = h - hh,
+        m = CXFORM_MUL(b27, hh),  // exact: 27 + 26 bits
+        me = CXFORM_MUL(b27, hl) + CXFORM_MUL(b_rest, h),
+        p26 = CXFORM_MUL(hh, hh), p_rest = CXFORM_MUL(hl, hh + h), p = CXFORM_MUL(h, h),
+        pp = CXFORM_MUL(p, p), hp = CXFORM_MUL(h, p),
+        cpoly = CXFORM_POLY(CXFORM_COSH_TAIL, p), spoly = CXFORM_POLY(CXFORM_SINH_TAIL, p),
+        // cos h - 1 + h26^2/2 - y' h, and sin h - h - y' h^2/2.
+        ch = (-0.5 * p_rest - CXFORM_MUL(h, yy)) + CXFORM_MUL(pp, cpoly),
+        sh = CXFORM_MUL(hp, spoly) - CXFORM_MUL(0.5 * p, yy),
+        s = a_hi + m,  // exact sum s + (m - (s - a_hi)): |m| <= 2^-9 < |a_hi| or a_hi = 0
+        // The small terms as a balanced sum, then the largest, A (-h26^2/2), rounded once.
+        lo = ((((m - (s - a_hi)) + a_lo) + (me + CXFORM_MUL(b, yy))) +
+              ((CXFORM_MUL(a_hi, ch) + CXFORM_MUL(a_lo, -0.5 * p26)) + CXFORM_MUL(b, sh))) +
+             CXFORM_MUL(a_hi, -0.5 * p26),
+        hi = s + lo;
+    return {hi, lo - (hi - s)};
+}
+
+/// Both functions of sin_cos_table_kernel at once (double only): sin and cos of x + y, each
+/// within 2^-69.4, sharing h and the series (for tan and sincos).
+struct sin_cos_dd {
+    dd<double> sin;
+    dd<double> cos;
+};
+constexpr sin_cos_dd sin_cos_table_pair(double x, double y) noexcept {
+    const double ax = x < 0.0 ? -x : x, yy = x < 0.0 ? -y : y,
+        fi = (ax * 256.0 + 0x1.8p52) - 0x1.8p52, h = ax - fi * 0x1p-8,
+        sg = x < 0.0 ? -1.0 : 1.0,
+        s_hi = sin_cos_table[static_cast<int>(fi)][0], s_lo = sin_cos_table[static_cast<int>(fi)][1],
+        c_hi = sin_cos_table[static_cast<int>(fi)][2], c_lo = sin_cos_table[static_cast<int>(fi)][3],
+        s27 = sin_cos_table[static_cast<int>(fi)][4], s_rest = sin_cos_table[static_cast<int>(fi)][5],
+        c27 = sin_cos_table[static_cast<int>(fi)][6], c_rest = sin_cos_table[static_cast<int>(fi)][7],
+        sb = s27 + s_rest, cb = c27 + c_rest,
+        th = CXFORM_MUL(134217729.0, h), hh = th - (th - h), hl = h - hh,
+        p26 = CXFORM_MUL(hh, hh), p_rest = CXFORM_MUL(hl, hh + h), p = CXFORM_MUL(h, h),
+        pp = CXFORM_MUL(p, p), hp = CXFORM_MUL(h, p),
+        cpoly = CXFORM_POLY(CXFORM_COSH_TAIL, p), spoly = CXFORM_POLY(CXFORM_SINH_TAIL, p),
+        ch = (-0.5 * p_rest - CXFORM_MUL(h, yy)) + CXFORM_MUL(pp, cpoly),
+        sh = CXFORM_MUL(hp, spoly) - CXFORM_MUL(0.5 * p, yy),
+        // sin: A = S, B = C; cos: A = C, B = -S (as in sin_cos_table_kernel).
+        ms = CXFORM_MUL(c27, hh), mes = CXFORM_MUL(c27, hl) + CXFORM_MUL(c_rest, h),
+        mc = -CXFORM_MUL(s27, hh), mec = -(CXFORM_MUL(s27, hl) + CXFORM_MUL(s_rest, h)),
+        ss = s_hi + ms, sc = c_hi + mc,
+        los = ((((ms - (ss - s_hi)) + s_lo) + (mes + CXFORM_MUL(cb, yy))) +
+               ((CXFORM_MUL(s_hi, ch) + CXFORM_MUL(s_lo, -0.5 * p26)) + CXFORM_MUL(cb, sh))) +
+              CXFORM_MUL(s_hi, -0.5 * p26),
+        loc = ((((mc - (sc - c_hi)) + c_lo) + (mec - CXFORM_MUL(sb, yy))) +
+               ((CXFORM_MUL(c_hi, ch) + CXFORM_MUL(c_lo, -0.5 * p26)) - CXFORM_MUL(sb, sh))) +
+              CXFORM_MUL(c_hi, -0.5 * p26),
+        his = ss + los, hic = sc + loc;
+    return {{sg * his, sg * (los - (his - ss))}, {hic, loc - (hic - sc)}};
+}
+
+#undef CXFORM_COSH_TAIL
+#undef CXFORM_SINH_TAIL
 #undef CXFORM_SIN_TAIL_53
 #undef CXFORM_SIN_TAIL_64
 #undef CXFORM_COS_TAIL_53

@@ -1,0 +1,78 @@
+// cxform — the accurate path of double's correctly rounded sin, cos and tan: exact Payne–Hanek
+// reduction and Taylor series in 192-bit arithmetic (wide_float.hpp), taken only when the fast
+// path's rounding test cannot decide (about one call in 10^4).
+// Distributed under the Boost Software License, Version 1.0.
+#pragma once
+
+#include <cstdint>
+
+#include "constants.hpp"
+#include "fp.hpp"
+#include "reduce.hpp"
+#include "wide_float.hpp"
+
+CXFORM_FP_BEGIN
+
+namespace cxform::detail {
+
+/// |x| = q pi/2 + r, |r| <= pi/4, for finite |x| > pi/4: a 320-bit window of 2/pi (fraction
+/// error below 2^(53 + 2 - 320) = 2^-265 absolute, against |x mod pi/2| >= 2^-62 over all
+/// doubles, so 2^-203 relative), the fraction's top 192 bits times floor(pi/2 2^191): r to
+/// 2^-189 relative.
+struct wide_reduced {
+    wide_float r;
+    int q;
+};
+[[nodiscard]] constexpr wide_reduced reduce_wide(double ax) noexcept {
+    const int_decomposition d = decompose(ax);
+    const std::uint64_t m[2] = {d.m & 0xffffffffu, d.m >> 32};
+    const pi_fraction<6> f = pi_fraction_of<10>(m, d.e, pio2_bits192);
+    if (f.zero) return {{{0, 0, 0}, 0, false}, f.q};
+    // |r| = P 2^(-383 - lz); its top 256 bits P[11..4] are P 2^-128.
+    const auto limb = [&f](int i) { return (std::uint64_t(f.P[i]) << 32) | f.P[i - 1]; };
+    return {make_wide(limb(11), limb(9), limb(7), limb(5), -f.lz, f.neg), f.q};
+}
+
+/// sin r (or cos r, when `cosine`) for |r| <= pi/4 by its Taylor series, summed until a term
+/// falls below 2^-200 of the sum (at most 22 terms): the terms' and sums' truncations give a
+/// relative error below 2^-183 (the sum never cancels: |sin r| >= 0.9 |r|, cos r >= 0.7).
+[[nodiscard]] constexpr wide_float wide_sin_cos(const wide_float& r, bool cosine) noexcept {
+    const wide_float one{{std::uint64_t(1) << 63, 0, 0}, 0, false};
+    if (!cosine && is_zero(r)) return r;
+    const wide_float r2 = r * r;
+    wide_float term = cosine ? one : r, sum = term;
+    // term_k = term_(k-1) r^2 / (n (n + 1)), n = 2k - 1 (cos) or 2k (sin).
+    for (std::uint32_t n = cosine ? 1 : 2; n < 64; n += 2) {
+        term = -(term * r2 / (n * (n + 1)));
+        if (is_zero(term) || term.e < sum.e - 200) break;
+        sum = sum + term;
+    }
+    return sum;
+}
+
+/// The function an accurate path computes.
+enum class trig_fn { sin, cos, tan };
+
+/// sin, cos or tan of a finite double x with |x| >= 2^-27, correctly rounded: the 192-bit
+/// result is within 2^-182 relative of the exact value, and no double's sine, cosine or
+/// tangent comes closer than 2^-(53 + 70) relative to a rounding boundary (the exhaustive
+/// worst-case searches of Lefèvre and Muller, whose cases ../shared/data/worst-cases lists).
+[[nodiscard, gnu::noinline, gnu::cold]] constexpr double trig_accurate(double x, trig_fn fn) noexcept {
+    const double ax = x < 0.0 ? -x : x;
+    const wide_reduced red = ax <= 0.78539816339744830961 ? wide_reduced{to_wide(ax), 0} : reduce_wide(ax);
+    const int q = fn == trig_fn::cos ? red.q + 1 : red.q;
+    wide_float v;
+    if (fn == trig_fn::tan) {
+        const wide_float s = wide_sin_cos(red.r, false), c = wide_sin_cos(red.r, true);
+        v = (q & 1) ? -(c / s) : s / c;
+    } else {
+        v = wide_sin_cos(red.r, (q & 1) != 0);
+        if (q & 2) v = -v;
+    }
+    if (x < 0.0 && fn != trig_fn::cos) v = -v;
+    return to_nearest<double>(v);
+}
+
+}  // namespace cxform::detail
+
+CXFORM_FP_END
