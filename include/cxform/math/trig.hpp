@@ -110,6 +110,22 @@ constexpr sincos_result<T> sincos_impl(T x) noexcept {
 // reduction) decides when rounds_clearly says so, the accurate path (trig_accurate.hpp) otherwise.
 // Plain overloads rather than branches of the templates, for Clang's constexpr step count.
 
+// GCC folds __builtin_sin, __builtin_cos and __builtin_tan in constant expressions correctly
+// rounded (with MPFR), so they give the bits of the functions below, which are correctly
+// rounded too, at a sixth of the constant-evaluation cost: a constant evaluation of a finite
+// argument takes the builtin whenever GCC folds it (and cxform's own code where it declines,
+// and always on Clang, which does not fold them). static_tests/math_gcc_folding.cpp checks the
+// two against each other; CXFORM_DETAIL_NO_FOLDING_BUILTINS=1 turns the builtins off.
+#ifndef CXFORM_DETAIL_NO_FOLDING_BUILTINS
+#  define CXFORM_DETAIL_NO_FOLDING_BUILTINS 0
+#endif
+#if defined(__GNUC__) && !defined(__clang__) && !CXFORM_DETAIL_NO_FOLDING_BUILTINS
+#  define CXFORM_DETAIL_FOLDED(builtin, x) \
+      if (__builtin_is_constant_evaluated() && __builtin_constant_p(builtin(x))) return builtin(x);
+#else
+#  define CXFORM_DETAIL_FOLDED(builtin, x)
+#endif
+
 /// Ziv's rounding test: true when every value within rel |hi| of hi + lo rounds to the same
 /// double as hi + lo, so that, f(x) being that close, hi + lo is f(x) correctly rounded. rel is
 /// a power of two above the proved error bound by more than the 2^-106 |hi| that lo +- rel |hi|
@@ -142,6 +158,7 @@ constexpr double sin_impl(double x) noexcept {
     const double ax = x < 0.0 ? -x : x;
     if (!(ax <= (std::numeric_limits<double>::max)()) || ax < trig_tiny<double>)
         return ax < trig_tiny<double> ? x : std::numeric_limits<double>::quiet_NaN();
+    CXFORM_DETAIL_FOLDED(__builtin_sin, x)
     const reduced<double> r = ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0}
                             : ax <= medium_limit<double>  ? reduce_medium(ax)
                                                           : reduce_huge(ax);
@@ -155,6 +172,7 @@ constexpr double cos_impl(double x) noexcept {
     const double ax = x < 0.0 ? -x : x;
     if (!(ax <= (std::numeric_limits<double>::max)()) || ax < trig_tiny<double>)
         return ax < trig_tiny<double> ? 1.0 : std::numeric_limits<double>::quiet_NaN();
+    CXFORM_DETAIL_FOLDED(__builtin_cos, x)
     const reduced<double> r = ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0}
                             : ax <= medium_limit<double>  ? reduce_medium(ax)
                                                           : reduce_huge(ax);
@@ -167,6 +185,7 @@ constexpr double tan_impl(double x) noexcept {
     const double ax = x < 0.0 ? -x : x;
     if (!(ax <= (std::numeric_limits<double>::max)()) || ax < trig_tiny<double>)
         return ax < trig_tiny<double> ? x : std::numeric_limits<double>::quiet_NaN();
+    CXFORM_DETAIL_FOLDED(__builtin_tan, x)
     const reduced<double> r = ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0}
                             : ax <= medium_limit<double>  ? reduce_medium(ax)
                                                           : reduce_huge(ax);
@@ -183,6 +202,11 @@ constexpr sincos_result<double> sincos_impl(double x) noexcept {
                    ? sincos_result<double>{x, 1.0}
                    : sincos_result<double>{std::numeric_limits<double>::quiet_NaN(),
                                            std::numeric_limits<double>::quiet_NaN()};
+#if defined(__GNUC__) && !defined(__clang__) && !CXFORM_DETAIL_NO_FOLDING_BUILTINS
+    if (__builtin_is_constant_evaluated() && __builtin_constant_p(__builtin_sin(x)) &&
+        __builtin_constant_p(__builtin_cos(x)))
+        return {__builtin_sin(x), __builtin_cos(x)};
+#endif
     const reduced<double> r = ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0}
                             : ax <= medium_limit<double>  ? reduce_medium(ax)
                                                           : reduce_huge(ax);
@@ -222,8 +246,8 @@ inline constexpr std::array<float_correction, 0> tan_float_corrections{};
 /// checked; at run time on targets without a double FPU, in integers with the same bits:
 /// float_trig_int.hpp). double: correctly rounded over the whole finite range (a fast path with
 /// a proved error bound and Ziv's rounding test, an accurate path in 192-bit integer arithmetic
-/// when the test fails). long double: error <= 1 ulp (exact Payne–Hanek reduction beyond
-/// 2^23 pi/2, x87).
+/// when the test fails; GCC's constant folding of __builtin_sin in constant expressions, the
+/// same bits). long double: error <= 1 ulp (exact Payne–Hanek reduction beyond 2^23 pi/2, x87).
 /// sin(±0) = ±0, sin(±inf) = sin(NaN) = NaN. Measured errors against MPFR and Clang constexpr
 /// steps per call: docs/math.md.
 template <ieee_floating T>
@@ -306,6 +330,7 @@ CXFORM_DETAIL_MATH_OVERLOADS(1, tan)
 
 }  // namespace cxform
 
+#undef CXFORM_DETAIL_FOLDED
 #undef CXFORM_DETAIL_ROUNDS_CLEARLY
 
 CXFORM_FP_END
