@@ -106,6 +106,21 @@ template <class T>
     return fast_two_sum(p.hi, p.lo + (CXFORM_MUL(a.hi, b.lo) + CXFORM_MUL(a.lo, b.hi)));
 }
 
+}  // namespace cxform::detail
+
+/// v (a T, 0 <= v < 2^(p-2)) rounded to an integer, as T: the sum with round_magic does it.
+/// GCC's -ffast-math (-fassociative-math) folds that sum back to v, so there, and only there
+/// (cxform's IEEE region keeps Clang's exact), it is a conversion to a 64-bit integer instead
+/// (|v| < 2^62). A macro, so that it costs Clang no constexpr step.
+#if defined(__FAST_MATH__) && !defined(__clang__)
+#  define CXFORM_DETAIL_NEAREST_INTEGER(T, v) static_cast<T>(static_cast<std::int64_t>((v) + T(0.5)))
+#else
+#  define CXFORM_DETAIL_NEAREST_INTEGER(T, v) \
+      (((v) + ::cxform::detail::round_magic<T>) - ::cxform::detail::round_magic<T>)
+#endif
+
+namespace cxform::detail {
+
 /// 2^k as T, for k in T's normal exponent range (exact).
 template <class T>
 [[nodiscard]] constexpr T pow2(int k) noexcept {
@@ -138,6 +153,11 @@ template <class T>
         return r;
     }
 }
+
+/// 1.5 2^(p-1): for 0 <= v < 2^(p-2), (v + round_magic) - round_magic is v rounded to an integer
+/// (CXFORM_DETAIL_NEAREST_INTEGER).
+template <class T>
+inline constexpr T round_magic = T(1.5) * pow2<T>(digits<T> - 1);
 
 /// x * 2^k, exact unless the result is subnormal or overflows (rounded then, like std::ldexp).
 /// The one helper for scaling by a power of two (vec.hpp adds the vector overload).

@@ -31,12 +31,10 @@ inline constexpr T medium_limit = digits<T> == 53 ? T(0x1p20) * T(1.570796326794
                                 : digits<T> == 64 ? T(0x1p23L)
                                                   : T(0x1p30L);
 
-/// reduce_medium's rounding constant (1.5 2^(p-1): adding and subtracting it rounds to an
-/// integer) and thresholds: stage k leaves an error ~ax 2^-(k chunk + p); its result is kept
+/// reduce_medium's thresholds: stage k leaves an error ~ax 2^-(k chunk + p); its result is kept
 /// when |y0| is above ax 2^-(k chunk + p - (p + 17)), i.e. relative error below 2^-(p + 17).
 template <class T>
 struct reduction_gaps {
-    static constexpr T magic = T(1.5) * pow2<T>(digits<T> - 1);
     static constexpr T gap1 = digits<T> == 53 ? T(0x1p-16) : digits<T> == 64 ? T(0x1p-23L) : T(0x1p-63L);
     static constexpr T gap2 = digits<T> == 53 ? T(0x1p-49) : digits<T> == 64 ? T(0x1p-63L) : T(0x1p-143L);
 };
@@ -48,8 +46,7 @@ template <class T>
 constexpr reduced<T> reduce_medium(T ax) noexcept {
     // (Declarations grouped and no local constants or aliases: each statement is a Clang
     // constexpr step.)
-    const T fn = (CXFORM_MUL(ax, trig_constants<T>::two_over_pi) + reduction_gaps<T>::magic) -
-                 reduction_gaps<T>::magic,
+    const T fn = CXFORM_DETAIL_NEAREST_INTEGER(T, CXFORM_MUL(ax, trig_constants<T>::two_over_pi)),
             r1 = ax - CXFORM_MUL(fn, trig_constants<T>::pio2_1),
             w1 = CXFORM_MUL(fn, trig_constants<T>::pio2_1t), y1 = r1 - w1;
     if (!((y1 < T(0) ? -y1 : y1) < ax * reduction_gaps<T>::gap1))

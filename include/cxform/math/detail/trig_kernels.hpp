@@ -152,7 +152,7 @@ constexpr dd<T> cos_kernel(T x, T y) noexcept {
 /// declaration, so Clang counts two constexpr steps.
 constexpr dd<double> sin_cos_table_kernel(double x, double y, int q) noexcept {
     const double ax = x < 0.0 ? -x : x, yy = x < 0.0 ? -y : y,
-        fi = (ax * 256.0 + 0x1.8p52) - 0x1.8p52,  // nearest integer to 256 ax
+        fi = CXFORM_DETAIL_NEAREST_INTEGER(double, ax * 256.0),  // nearest integer to 256 ax
         h = ax - fi * 0x1p-8,
         as = (x < 0.0 && (q & 1) == 0) != ((q & 2) != 0) ? -1.0 : 1.0, bs = (q & 1) ? -as : as,
         a_hi = as * sin_cos_table[static_cast<int>(fi)][2 * (q & 1)],
@@ -186,7 +186,7 @@ struct sin_cos_dd {
 };
 constexpr sin_cos_dd sin_cos_table_pair(double x, double y) noexcept {
     const double ax = x < 0.0 ? -x : x, yy = x < 0.0 ? -y : y,
-        fi = (ax * 256.0 + 0x1.8p52) - 0x1.8p52, h = ax - fi * 0x1p-8,
+        fi = CXFORM_DETAIL_NEAREST_INTEGER(double, ax * 256.0), h = ax - fi * 0x1p-8,
         sg = x < 0.0 ? -1.0 : 1.0,
         s_hi = sin_cos_table[static_cast<int>(fi)][0], s_lo = sin_cos_table[static_cast<int>(fi)][1],
         c_hi = sin_cos_table[static_cast<int>(fi)][2], c_lo = sin_cos_table[static_cast<int>(fi)][3],
