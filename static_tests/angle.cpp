@@ -107,4 +107,13 @@ static_assert(!signbit(cxform::sin(cxform::degrees(0.0))) && !signbit(cxform::si
 static_assert(signbit(cxform::sin(cxform::degrees(-180.0))) && signbit(cxform::sin(cxform::turns(-0.5f))));
 static_assert(!signbit(cxform::cos(cxform::degrees(90.0))) && !signbit(cxform::cos(cxform::degrees(-90.0))));
 static_assert(signbit(cxform::tan(cxform::degrees(-0.0))) && signbit(cxform::tan(cxform::degrees(180.0))));
+
+// double sin of degrees and turns is correctly rounded in constant expressions too: inputs where
+// the fast path's rounding test fails and the accurate path (trig_accurate_in_unit) decides, with
+// MPFR's sinu values (the subnormal one: 2^-1070 turns is 2 pi 2^-1070, rounded to 101 2^-1074).
+static_assert(cxform::sin(cxform::degrees(0x1.2149ac7ae2788p+7)) == 0x1.2845ab68c456ep-1);
+static_assert(cxform::sin(cxform::degrees(0x1.161ca48bca1acp+9)) == -0x1.1e1847f4a36e7p-2);
+static_assert(cxform::sin(cxform::turns(0x1.99d9aa0fa2566p-2)) == 0x1.2c4f4599f678cp-1);
+static_assert(cxform::sin(cxform::turns(-0x1.0ce2ebb21a172p-1)) == 0x1.4285c67e94548p-3);
+static_assert(cxform::sin(cxform::turns(0x1p-1070)) == 101 * 0x1p-1074);
 }  // namespace

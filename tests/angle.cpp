@@ -31,6 +31,17 @@ TEMPLATE_TEST_CASE("angle: exact multiples of 90 degrees and 30 degrees", "[angl
     CHECK(cos(degrees(opaque(T(240)))) == T(-0.5));
 }
 
+TEST_CASE("angle: double sin of degrees and turns is correctly rounded where the fast path cannot decide", "[angle]") {
+    // MPFR's sinu values; static_tests/angle.cpp checks the same in constant expressions and
+    // bench/math (math_accuracy --double-cr-unit) 3 10^7 results of each unit against MPFR.
+    CHECK(sin(degrees(opaque(0x1.2149ac7ae2788p+7))) == 0x1.2845ab68c456ep-1);
+    CHECK(sin(degrees(opaque(0x1.161ca48bca1acp+9))) == -0x1.1e1847f4a36e7p-2);
+    CHECK(sincos(degrees(opaque(0x1.161ca48bca1acp+9))).sin == -0x1.1e1847f4a36e7p-2);
+    CHECK(sin(turns(opaque(0x1.99d9aa0fa2566p-2))) == 0x1.2c4f4599f678cp-1);
+    CHECK(sin(turns(opaque(-0x1.0ce2ebb21a172p-1))) == 0x1.4285c67e94548p-3);
+    CHECK(sin(turns(opaque(0x1p-1070))) == 101 * 0x1p-1074);
+}
+
 TEST_CASE("angle: large angles reduce exactly in their own unit", "[angle]") {
     CHECK(sin(degrees(opaque(360.0 * 2777 + 30))) == 0.5);
     CHECK(sin(degrees(opaque(1e6 + 30))) == sin(degrees(310.0)));

@@ -14,6 +14,8 @@
 //   math_accuracy --atan2-dd-error <n>      the float atan2's double-double paths against MPFR
 //   math_accuracy --trig-fast-error <n>     double sin/cos/tan: the fast path's and the accurate
 //                                           path's errors against MPFR, and the fallback rate
+//   math_accuracy --double-cr-unit deg|turn <n>  double sin/cos/tan of degrees or turns: 4n
+//                                           inputs of four kinds against MPFR's sinu/cosu/tanu
 //   math_accuracy --double-cr <fn> <dir> <n>  double: a hard-to-round list (dir/<fn>.wc) and n
 //                                           random inputs against the correctly rounded value
 #include <cxform/angle.hpp>
@@ -620,11 +622,56 @@ int double_cr(const char* fname, const char* dir, long n_random) {
     return bad == 0 ? 0 : 1;
 }
 
+// Double sin, cos and tan of angles in degrees or turns, correct rounding measured: n inputs of
+// each kind (uniform over the encodings; uniform in [-720, 720] units; within 20 ulps of the
+// multiples of 15 degrees or 1/24 turn; tiny, down to the subnormals) against MPFR's sinu, cosu,
+// tanu (no radian conversion in the reference). An exact pole is NaN in cxform and +-inf in
+// MPFR: skipped. Exit status 0 only if every result is correctly rounded.
+int double_cr_unit(const char* unit, long n) {
+    const bool turns = std::strcmp(unit, "turn") == 0;
+    const unsigned long u = turns ? 1 : 360;
+    std::mt19937_64 g(20261221);
+    long count = 0, bad = 0;
+    for (int kind = 0; kind < 4; ++kind)
+        for (long i = 0; i < n; ++i) {
+            double x = 0;
+            if (kind == 0) x = std::bit_cast<double>(g());
+            if (kind == 1) x = std::uniform_real_distribution<double>(-720.0, 720.0)(g) / (turns ? 360.0 : 1.0);
+            if (kind == 2) {
+                x = static_cast<double>(static_cast<long>(g() % 97) - 48) * (turns ? 1.0 / 24 : 15.0);
+                for (long j = static_cast<long>(g() % 41) - 20; j != 0; j += j < 0 ? 1 : -1)
+                    x = std::nextafter(x, j < 0 ? -1e300 : 1e300);
+            }
+            if (kind == 3) x = std::ldexp(1.0 + static_cast<double>(g() >> 12) * 0x1p-52, -static_cast<int>(g() % 1100));
+            if (!std::isfinite(x)) continue;
+            const auto a = turns ? cxform::turns(x) : cxform::degrees(x);
+            const double got[3] = {cxform::sin(a), cxform::cos(a), cxform::tan(a)};
+            const cxform::sincos_result<double> sc = cxform::sincos(a);
+            for (int f = 0; f < 3; ++f) {
+                const double cr = cxform_mpfr::correctly_rounded_unit(cxform_mpfr::unit_fn(f), x, u);
+                if (f == 2 && std::isinf(cr) && std::isnan(got[2])) continue;
+                ++count;
+                const bool ok = std::bit_cast<std::uint64_t>(got[f]) == std::bit_cast<std::uint64_t>(cr) &&
+                                (f == 2 || std::bit_cast<std::uint64_t>(f == 0 ? sc.sin : sc.cos) ==
+                                               std::bit_cast<std::uint64_t>(cr));
+                if (!ok && bad++ < 10)
+                    std::printf("  %s(%s(%a)) = %a, correctly rounded %a\n", f == 0 ? "sin" : f == 1 ? "cos" : "tan",
+                                turns ? "turns" : "degrees", x, got[f], cr);
+            }
+        }
+    std::printf("double sin, cos, tan of %s: %ld results, %ld not correctly rounded\n", turns ? "turns" : "degrees",
+                count, bad);
+    return bad == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     if (argc == 3 && std::strcmp(argv[1], "--atan2-dd-error") == 0) return atan2_dd_error(std::atol(argv[2]));
     if (argc == 3 && std::strcmp(argv[1], "--trig-fast-error") == 0) return trig_fast_error(std::atol(argv[2]));
+    if (argc == 4 && std::strcmp(argv[1], "--double-cr-unit") == 0 &&
+        (std::strcmp(argv[2], "deg") == 0 || std::strcmp(argv[2], "turn") == 0))
+        return double_cr_unit(argv[2], std::atol(argv[3]));
     if (argc == 5 && std::strcmp(argv[1], "--double-cr") == 0)
         return double_cr(argv[2], argv[3], std::atol(argv[4]));
     if (argc == 5 && std::strcmp(argv[1], "--exhaustive-float") == 0 &&

@@ -169,7 +169,19 @@ constexpr sincos_result<W> sincos_unit(W v, angle_unit u) noexcept {
         }
     }
     W s, c;
-    {
+    if constexpr (std::is_same_v<W, double>) {
+        // Correctly rounded: the table kernel and Ziv's test (math/trig.hpp; the conversion to
+        // radians adds 2^-104 to the fast path's bound), the accurate path otherwise, and for
+        // |r| < 2^-900, where the double-double products could underflow.
+        const dd<W> x = radians_dd(red.r, u);
+        const sin_cos_dd k = sin_cos_table_pair(x.hi, x.lo);
+        const bool fast = !((red.r) < 0x1p-900 && (red.r) > -0x1p-900), turns = u == angle_unit::turns;
+        s = red.thirty ? (red.r < W(0) ? W(-0.5) : W(0.5))
+          : fast && rounds_clearly(k.sin, sin_cos_fast_bound) ? k.sin.hi + k.sin.lo
+                                                               : trig_accurate_in_unit(red.r, turns, trig_fn::sin);
+        c = fast && rounds_clearly(k.cos, sin_cos_fast_bound) ? k.cos.hi + k.cos.lo
+                                                               : trig_accurate_in_unit(red.r, turns, trig_fn::cos);
+    } else {
         const dd<W> x = radians_dd(red.r, u);
         const dd<W> ks = sin_kernel(x.hi, x.lo), kc = cos_kernel(x.hi, x.lo);
         s = red.thirty ? (red.r < W(0) ? W(-0.5) : W(0.5)) : ks.hi + ks.lo;
@@ -189,8 +201,10 @@ constexpr sincos_result<W> sincos_unit(W v, angle_unit u) noexcept {
 /// own unit (by 360° / 1 turn, then by 90° / a quarter turn) before the conversion to radians,
 /// so multiples of 90° give exact 0 and ±1, ±30° (+ multiples of 90°) give exact ±0.5, and large
 /// angles lose nothing. float: correctly rounded (every float input checked, in degrees and in
-/// turns: docs/math.md); double and long double: error <= 1 ulp (the kernels' 0.57 ulp plus the
-/// rounding of the degree-to-radian product, ~2^-2p). Radians: as sincos(x).
+/// turns: docs/math.md); double: correctly rounded (sin(2 pi x / 360), sin(2 pi x) exactly
+/// rounded: the fast path and Ziv's test of sin(x), the 192-bit accurate path otherwise); long
+/// double: error <= 1 ulp (the kernels' 0.57 ulp plus the rounding of the degree-to-radian
+/// product, ~2^-2p). Radians: as sincos(x).
 /// Non-finite values give NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr sincos_result<T> sincos(angle<T> a) noexcept {
@@ -240,14 +254,23 @@ constexpr W tan_unit(W v, angle_unit u) noexcept {
         return (red.q & 1) ? -one : one;
     }
     const dd<W> x = radians_dd(red.r, u);
-    return tan_quadrant(red.q, x.hi, x.lo);
+    if constexpr (std::is_same_v<W, double>) {  // correctly rounded, as sincos_unit
+        const sin_cos_dd k = sin_cos_table_pair(x.hi, x.lo);
+        const dd<W> t = (red.q & 1) ? dd_div(-k.cos, k.sin) : dd_div(k.sin, k.cos);
+        if (!((red.r) < 0x1p-900 && (red.r) > -0x1p-900) && rounds_clearly(t, tan_fast_bound))
+            return t.hi + t.lo;
+        const W a = trig_accurate_in_unit(red.r, u == angle_unit::turns, (red.q & 1) ? trig_fn::cot : trig_fn::tan);
+        return (red.q & 1) ? -a : a;
+    } else {
+        return tan_quadrant(red.q, x.hi, x.lo);
+    }
 }
 }  // namespace detail
 
 /// tan of an angle. Degrees and turns are reduced exactly: multiples of 180° give 0, odd
-/// multiples of 45° give exactly ±1, odd multiples of 90° (poles) give NaN; otherwise float is
-/// correctly rounded (every input checked) and double and long double within 1 ulp, as tan(x)
-/// in radians. Non-finite values give NaN.
+/// multiples of 45° give exactly ±1, odd multiples of 90° (poles) give NaN; otherwise float
+/// (every input checked) and double are correctly rounded and long double within 1 ulp, as
+/// tan(x) in radians. Non-finite values give NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T tan(angle<T> a) noexcept {
     if (a.unit == angle_unit::radians) return cxform::tan(a.value);

@@ -121,6 +121,18 @@ def main():
     print("\n// floor(pi/2 * 2^191), big-endian 32-bit limbs (binary128's Payne-Hanek).")
     print("inline constexpr std::uint32_t pio2_bits192[6] = {" +
           ", ".join(f"0x{x:08x}u" for x in ql) + "};")
+    # pi/180 and 2 pi as 192-bit mantissas m (top bit set, truncated) and exponents e, the value
+    # m 2^(e - 191): the degree and turn forms' accurate path (trig_accurate.hpp, wide_float).
+    print("\n// pi/180 and 2 pi for the accurate path in degrees and turns: 192-bit mantissas (big-endian")
+    print("// 64-bit limbs, truncated) and exponents e, value m 2^(e - 191).")
+    for name, v in (("pi_over_180", PI / 180), ("two_pi", 2 * PI)):
+        m, e = mpmath.frexp(v)  # v = m 2^e, 0.5 <= m < 1
+        big = int(mpmath.floor(v * mpmath.mpf(2) ** (192 - int(e))))
+        assert big >> 191 == 1
+        limbs = [(big >> (64 * (2 - i))) & 0xffffffffffffffff for i in range(3)]
+        print(f"inline constexpr std::uint64_t {name}_bits192[3] = {{" +
+              ", ".join(f"0x{x:016x}u" for x in limbs) + "};")
+        print(f"inline constexpr int {name}_exponent = {int(e) - 1};")
     # sin(i/256) and cos(i/256), i = 0..201 (|x| <= pi/4 (1 + 2^-20) rounds to i <= 201): each
     # as hi + lo (the leading term of double's sine/cosine fast path, trig_kernels.hpp,
     # sin_cos_table_kernel) and as a 27-bit head + the rounded rest (the factor of its exact

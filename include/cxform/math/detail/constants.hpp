@@ -181,6 +181,13 @@ inline constexpr std::uint32_t pio2_bits[4] = {0xc90fdaa2u, 0x2168c234u, 0xc4c66
 // floor(pi/2 * 2^191), big-endian 32-bit limbs (binary128's Payne-Hanek).
 inline constexpr std::uint32_t pio2_bits192[6] = {0xc90fdaa2u, 0x2168c234u, 0xc4c6628bu, 0x80dc1cd1u, 0x29024e08u, 0x8a67cc74u};
 
+// pi/180 and 2 pi for the accurate path in degrees and turns: 192-bit mantissas (big-endian
+// 64-bit limbs, truncated) and exponents e, value m 2^(e - 191).
+inline constexpr std::uint64_t pi_over_180_bits192[3] = {0x8efa351294e9c8aeu, 0x0ec5f66e9485c4d9u, 0x00b7aef501b5e6b8u};
+inline constexpr int pi_over_180_exponent = -6;
+inline constexpr std::uint64_t two_pi_bits192[3] = {0xc90fdaa22168c234u, 0xc4c6628b80dc1cd1u, 0x29024e088a67cc74u};
+inline constexpr int two_pi_exponent = 2;
+
 // sin(i/256), cos(i/256) for i = 0..201: {sin_hi, sin_lo, cos_hi, cos_lo, sin_27, sin_rest,
 // cos_27, cos_rest}: hi rounded to nearest and lo the rounded rest (|error| <= 2^-106
 // relative); a 27-bit head and the rounded rest (|error| <= 2^-80 relative).

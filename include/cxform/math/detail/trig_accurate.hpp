@@ -50,8 +50,8 @@ struct wide_reduced {
     return sum;
 }
 
-/// The function an accurate path computes.
-enum class trig_fn { sin, cos, tan };
+/// The function an accurate path computes (cot: cos/sin, for tan in odd quadrants).
+enum class trig_fn { sin, cos, tan, cot };
 
 /// sin, cos or tan of a finite double x with |x| >= 2^-27, correctly rounded: the 192-bit
 /// result is within 2^-182 relative of the exact value, and no double's sine, cosine or
@@ -70,6 +70,25 @@ enum class trig_fn { sin, cos, tan };
         if (q & 2) v = -v;
     }
     if (x < 0.0 && fn != trig_fn::cos) v = -v;
+    return to_nearest<double>(v);
+}
+
+/// sin, cos, tan or cot of r degrees (turns, when `turns`), r != 0 exact after the exact
+/// reduction in its unit (|r| <= 45 or 1/8), correctly rounded: r times pi/180 or 2 pi
+/// (192-bit constants, 2^-191) in wide_float, then the series as in trig_accurate (within
+/// 2^-181); subnormal results and overflow (cot of a tiny r) are rounded like any other.
+[[nodiscard, gnu::noinline, gnu::cold]] constexpr double trig_accurate_in_unit(double r, bool turns,
+                                                                             trig_fn fn) noexcept {
+    const wide_float k = turns ? wide_float{{two_pi_bits192[0], two_pi_bits192[1], two_pi_bits192[2]},
+                                            two_pi_exponent, false}
+                               : wide_float{{pi_over_180_bits192[0], pi_over_180_bits192[1],
+                                             pi_over_180_bits192[2]},
+                                            pi_over_180_exponent, false};
+    const wide_float x = to_wide(r) * k;
+    const wide_float v = fn == trig_fn::sin ? wide_sin_cos(x, false)
+                       : fn == trig_fn::cos ? wide_sin_cos(x, true)
+                       : fn == trig_fn::tan ? wide_sin_cos(x, false) / wide_sin_cos(x, true)
+                                            : wide_sin_cos(x, true) / wide_sin_cos(x, false);
     return to_nearest<double>(v);
 }
 

@@ -180,13 +180,17 @@ template <class T>
     return sign * scale_by_pow2(static_cast<T>(kept), a.e - (k - 1));
 }
 
-/// a / b (b != 0, 1/b within double's range): b's reciprocal from double by two Newton steps
-/// (relative error 2^-52, 2^-104, then the truncations' ~2^-188), times a: error below 2^-186.
+/// a / b (b != 0): the reciprocal of b's mantissa (in [1, 2)) from double by two Newton steps
+/// (relative error 2^-52, 2^-104, then the truncations' ~2^-188), times a, scaled by 2^-e(b):
+/// error below 2^-186, any exponents.
 [[nodiscard]] constexpr wide_float operator/(const wide_float& a, const wide_float& b) noexcept {
-    const wide_float one{{std::uint64_t(1) << 63, 0, 0}, 0, false};
-    wide_float y = to_wide(1.0 / to_nearest<double>(b));
-    for (int i = 0; i < 2; ++i) y = y + y * (one - b * y);
-    return a * y;
+    const wide_float one{{std::uint64_t(1) << 63, 0, 0}, 0, false}, bm{{b.m[0], b.m[1], b.m[2]}, 0, false};
+    wide_float y = to_wide(1.0 / to_nearest<double>(bm));
+    for (int i = 0; i < 2; ++i) y = y + y * (one - bm * y);
+    wide_float q = a * y;
+    q.e -= b.e;
+    q.neg = a.neg != b.neg;
+    return q;
 }
 
 }  // namespace cxform::detail
