@@ -520,7 +520,6 @@ int trig_fast_error(long n) {
             if (!std::isfinite(x) || std::fabs(x) < 0x1p-27) continue;
             const double ax = std::fabs(x);
             const reduced<double> r = ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0} : reduce(ax);
-            const wide_reduced wr = ax <= 0.78539816339744830961 ? wide_reduced{to_wide(ax), 0} : reduce_wide(ax);
             for (int f = 0; f < 3; ++f) {
                 mpfr_set_d(t, ax, MPFR_RNDN);
                 if (f == 0) mpfr_sin(e, t, MPFR_RNDN);
@@ -530,16 +529,7 @@ int trig_fast_error(long n) {
                                    : sin_cos_table_kernel(r.hi, r.lo, r.q + f);
                 worst[f] = std::max(worst[f], rel_dd(k));
                 fallbacks[f] += !rounds_clearly(k, f == 2 ? tan_fast_bound : sin_cos_fast_bound);
-                const int q = wr.q + (f == 1);
-                wide_float w;
-                if (f == 2) {
-                    const wide_float s = wide_sin_cos(wr.r, false), c = wide_sin_cos(wr.r, true);
-                    w = (q & 1) ? -(c / s) : s / c;
-                } else {
-                    w = wide_sin_cos(wr.r, (q & 1) != 0);
-                    if (q & 2) w = -w;
-                }
-                worst_wide = std::max(worst_wide, rel_wide(w));
+                worst_wide = std::max(worst_wide, rel_wide(trig_wide(ax, trig_fn(f))));
             }
             ++runs;
         }

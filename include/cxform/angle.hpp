@@ -153,6 +153,10 @@ constexpr unit_reduced<W> reduce_in_unit(W v, angle_unit u) noexcept {
     return {r, q & 3, u == angle_unit::degrees && (exactly_equal(r, W(30)) || exactly_equal(r, W(-30)))};
 }
 
+/// Below this many units (|r|, after the exact reduction) double's degree and turn forms take
+/// the accurate path: double-double products of smaller values could underflow.
+inline constexpr double unit_fast_path_min = 0x1p-900;
+
 /// sin and cos of an angle in a degree or turn unit, reduced exactly first.
 template <class W>
 constexpr sincos_result<W> sincos_unit(W v, angle_unit u) noexcept {
@@ -171,11 +175,12 @@ constexpr sincos_result<W> sincos_unit(W v, angle_unit u) noexcept {
     W s, c;
     if constexpr (std::is_same_v<W, double>) {
         // Correctly rounded: the table kernel and Ziv's test (math/trig.hpp; the conversion to
-        // radians adds 2^-104 to the fast path's bound), the accurate path otherwise, and for
-        // |r| < 2^-900, where the double-double products could underflow.
+        // radians adds 2^-104 to the fast path's bound), the accurate path otherwise, and below
+        // unit_fast_path_min.
         const dd<W> x = radians_dd(red.r, u);
         const sin_cos_dd k = sin_cos_table_pair(x.hi, x.lo);
-        const bool fast = !((red.r) < 0x1p-900 && (red.r) > -0x1p-900), turns = u == angle_unit::turns;
+        const bool fast = !((red.r) < unit_fast_path_min && (red.r) > -unit_fast_path_min),
+                   turns = u == angle_unit::turns;
         s = red.thirty ? (red.r < W(0) ? W(-0.5) : W(0.5))
           : fast && rounds_clearly(k.sin, sin_cos_fast_bound) ? k.sin.hi + k.sin.lo
                                                                : trig_accurate_in_unit(red.r, turns, trig_fn::sin);
@@ -257,7 +262,8 @@ constexpr W tan_unit(W v, angle_unit u) noexcept {
     if constexpr (std::is_same_v<W, double>) {  // correctly rounded, as sincos_unit
         const sin_cos_dd k = sin_cos_table_pair(x.hi, x.lo);
         const dd<W> t = (red.q & 1) ? dd_div(-k.cos, k.sin) : dd_div(k.sin, k.cos);
-        if (!((red.r) < 0x1p-900 && (red.r) > -0x1p-900) && rounds_clearly(t, tan_fast_bound))
+        if (!((red.r) < unit_fast_path_min && (red.r) > -unit_fast_path_min) &&
+            rounds_clearly(t, tan_fast_bound))
             return t.hi + t.lo;
         const W a = trig_accurate_in_unit(red.r, u == angle_unit::turns, (red.q & 1) ? trig_fn::cot : trig_fn::tan);
         return (red.q & 1) ? -a : a;

@@ -148,6 +148,13 @@ constexpr bool rounds_clearly(dd<double> k, double rel) noexcept {
 inline constexpr double sin_cos_fast_bound = 0x1p-68;
 inline constexpr double tan_fast_bound = 0x1p-67;
 
+/// The reduction of finite ax >= 2^-27 as an expression (reduce() inlined, with |x| <= pi/4
+/// kept as it is; each call would cost Clang constexpr steps).
+#define CXFORM_DETAIL_REDUCED(ax)                                                                  \
+    ((ax) <= 0.78539816339744830961 ? reduced<double>{(ax), 0.0, 0}                                \
+     : (ax) <= medium_limit<double> ? reduce_medium(ax)                                            \
+                                    : reduce_huge(ax))
+
 /// tan of q pi/2 + hi + lo from the table kernels: s/c or -c/s divided in double-double.
 constexpr dd<double> tan_table(int q, double hi, double lo) noexcept {
     const sin_cos_dd k = sin_cos_table_pair(hi, lo);
@@ -159,9 +166,7 @@ constexpr double sin_impl(double x) noexcept {
     if (!(ax <= (std::numeric_limits<double>::max)()) || ax < trig_tiny<double>)
         return ax < trig_tiny<double> ? x : std::numeric_limits<double>::quiet_NaN();
     CXFORM_DETAIL_FOLDED(__builtin_sin, x)
-    const reduced<double> r = ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0}
-                            : ax <= medium_limit<double>  ? reduce_medium(ax)
-                                                          : reduce_huge(ax);
+    const reduced<double> r = CXFORM_DETAIL_REDUCED(ax);
     const dd<double> k = sin_cos_table_kernel(r.hi, r.lo, r.q);
     return CXFORM_DETAIL_ROUNDS_CLEARLY(k, sin_cos_fast_bound)
                ? (x < 0.0 ? -(k.hi + k.lo) : k.hi + k.lo)
@@ -173,9 +178,7 @@ constexpr double cos_impl(double x) noexcept {
     if (!(ax <= (std::numeric_limits<double>::max)()) || ax < trig_tiny<double>)
         return ax < trig_tiny<double> ? 1.0 : std::numeric_limits<double>::quiet_NaN();
     CXFORM_DETAIL_FOLDED(__builtin_cos, x)
-    const reduced<double> r = ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0}
-                            : ax <= medium_limit<double>  ? reduce_medium(ax)
-                                                          : reduce_huge(ax);
+    const reduced<double> r = CXFORM_DETAIL_REDUCED(ax);
     const dd<double> k = sin_cos_table_kernel(r.hi, r.lo, r.q + 1);
     return CXFORM_DETAIL_ROUNDS_CLEARLY(k, sin_cos_fast_bound) ? k.hi + k.lo
                                                               : trig_accurate(x, trig_fn::cos);
@@ -186,9 +189,7 @@ constexpr double tan_impl(double x) noexcept {
     if (!(ax <= (std::numeric_limits<double>::max)()) || ax < trig_tiny<double>)
         return ax < trig_tiny<double> ? x : std::numeric_limits<double>::quiet_NaN();
     CXFORM_DETAIL_FOLDED(__builtin_tan, x)
-    const reduced<double> r = ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0}
-                            : ax <= medium_limit<double>  ? reduce_medium(ax)
-                                                          : reduce_huge(ax);
+    const reduced<double> r = CXFORM_DETAIL_REDUCED(ax);
     const dd<double> t = tan_table(r.q, r.hi, r.lo);
     return CXFORM_DETAIL_ROUNDS_CLEARLY(t, tan_fast_bound)
                ? (x < 0.0 ? -(t.hi + t.lo) : t.hi + t.lo)
@@ -207,9 +208,7 @@ constexpr sincos_result<double> sincos_impl(double x) noexcept {
         __builtin_constant_p(__builtin_cos(x)))
         return {__builtin_sin(x), __builtin_cos(x)};
 #endif
-    const reduced<double> r = ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0}
-                            : ax <= medium_limit<double>  ? reduce_medium(ax)
-                                                          : reduce_huge(ax);
+    const reduced<double> r = CXFORM_DETAIL_REDUCED(ax);
     const sin_cos_dd k = sin_cos_table_pair(r.hi, r.lo);
     const dd<double> s0 = (r.q & 1) ? k.cos : k.sin, c0 = (r.q & 1) ? -k.sin : k.cos,
                      s = (r.q & 2) ? -s0 : s0, c = (r.q & 2) ? -c0 : c0;
@@ -332,5 +331,6 @@ CXFORM_DETAIL_MATH_OVERLOADS(1, tan)
 
 #undef CXFORM_DETAIL_FOLDED
 #undef CXFORM_DETAIL_ROUNDS_CLEARLY
+#undef CXFORM_DETAIL_REDUCED
 
 CXFORM_FP_END

@@ -37,10 +37,9 @@ struct wide_reduced {
 /// falls below 2^-200 of the sum (at most 22 terms): the terms' and sums' truncations give a
 /// relative error below 2^-183 (the sum never cancels: |sin r| >= 0.9 |r|, cos r >= 0.7).
 [[nodiscard]] constexpr wide_float wide_sin_cos(const wide_float& r, bool cosine) noexcept {
-    const wide_float one{{std::uint64_t(1) << 63, 0, 0}, 0, false};
     if (!cosine && is_zero(r)) return r;
     const wide_float r2 = r * r;
-    wide_float term = cosine ? one : r, sum = term;
+    wide_float term = cosine ? wide_one : r, sum = term;
     // term_k = term_(k-1) r^2 / (n (n + 1)), n = 2k - 1 (cos) or 2k (sin).
     for (std::uint32_t n = cosine ? 1 : 2; n < 64; n += 2) {
         term = -(term * r2 / (n * (n + 1)));
@@ -53,30 +52,40 @@ struct wide_reduced {
 /// The function an accurate path computes (cot: cos/sin, for tan in odd quadrants).
 enum class trig_fn { sin, cos, tan, cot };
 
-/// sin, cos or tan of a finite double x with |x| >= 2^-27, correctly rounded: the 192-bit
-/// result is within 2^-182 relative of the exact value, and no double's sine, cosine or
-/// tangent comes closer than 2^-(53 + 70) relative to a rounding boundary (the exhaustive
-/// worst-case searches of Lefèvre and Muller, whose cases ../shared/data/worst-cases lists).
-[[nodiscard, gnu::noinline, gnu::cold]] constexpr double trig_accurate(double x, trig_fn fn) noexcept {
+/// fn of r (|r| <= pi/4) in wide_float: the series, and for tan and cot their quotient.
+[[nodiscard]] constexpr wide_float wide_trig(const wide_float& r, trig_fn fn) noexcept {
+    return fn == trig_fn::sin ? wide_sin_cos(r, false)
+         : fn == trig_fn::cos ? wide_sin_cos(r, true)
+         : fn == trig_fn::tan ? wide_sin_cos(r, false) / wide_sin_cos(r, true)
+                              : wide_sin_cos(r, true) / wide_sin_cos(r, false);
+}
+
+/// sin, cos or tan (not cot) of a finite double x in 192 bits, within 2^-182 relative: the
+/// wide reduction to q pi/2 + r, then the function of r its quadrant maps to (sin <-> cos and
+/// tan -> -cot for odd q; a sign for q & 2 and for sin, tan of x < 0).
+[[nodiscard]] constexpr wide_float trig_wide(double x, trig_fn fn) noexcept {
     const double ax = x < 0.0 ? -x : x;
     const wide_reduced red = ax <= 0.78539816339744830961 ? wide_reduced{to_wide(ax), 0} : reduce_wide(ax);
     const int q = fn == trig_fn::cos ? red.q + 1 : red.q;
-    wide_float v;
-    if (fn == trig_fn::tan) {
-        const wide_float s = wide_sin_cos(red.r, false), c = wide_sin_cos(red.r, true);
-        v = (q & 1) ? -(c / s) : s / c;
-    } else {
-        v = wide_sin_cos(red.r, (q & 1) != 0);
-        if (q & 2) v = -v;
-    }
-    if (x < 0.0 && fn != trig_fn::cos) v = -v;
-    return to_nearest<double>(v);
+    const wide_float v = wide_trig(red.r, fn == trig_fn::tan ? ((q & 1) ? trig_fn::cot : trig_fn::tan)
+                                                             : ((q & 1) ? trig_fn::cos : trig_fn::sin));
+    const bool negate = ((fn == trig_fn::tan ? (q & 1) : (q & 2)) != 0) != (x < 0.0 && fn != trig_fn::cos);
+    return negate ? -v : v;
+}
+
+/// sin, cos or tan of a finite double x with |x| >= 2^-27, correctly rounded: trig_wide rounded
+/// once. That is the correctly rounded value unless f(x) lies within 2^-182 relative of a
+/// rounding boundary; the hardest published inputs (../shared/data/worst-cases, Lefèvre's
+/// searches) are about 2^-113 from one, and that none is closer than 2^-182 is the usual
+/// probabilistic estimate, not a proof (docs/math.md).
+[[nodiscard, gnu::noinline, gnu::cold]] constexpr double trig_accurate(double x, trig_fn fn) noexcept {
+    return to_nearest<double>(trig_wide(x, fn));
 }
 
 /// sin, cos, tan or cot of r degrees (turns, when `turns`), r != 0 exact after the exact
-/// reduction in its unit (|r| <= 45 or 1/8), correctly rounded: r times pi/180 or 2 pi
-/// (192-bit constants, 2^-191) in wide_float, then the series as in trig_accurate (within
-/// 2^-181); subnormal results and overflow (cot of a tiny r) are rounded like any other.
+/// reduction in its unit (|r| <= 45 or 1/8), correctly rounded as trig_accurate: r times pi/180
+/// or 2 pi (192-bit constants, 2^-191) in wide_float, then wide_trig (within 2^-181); subnormal
+/// results and overflow (cot of a tiny r) are rounded like any other.
 [[nodiscard, gnu::noinline, gnu::cold]] constexpr double trig_accurate_in_unit(double r, bool turns,
                                                                              trig_fn fn) noexcept {
     const wide_float k = turns ? wide_float{{two_pi_bits192[0], two_pi_bits192[1], two_pi_bits192[2]},
@@ -84,12 +93,7 @@ enum class trig_fn { sin, cos, tan, cot };
                                : wide_float{{pi_over_180_bits192[0], pi_over_180_bits192[1],
                                              pi_over_180_bits192[2]},
                                             pi_over_180_exponent, false};
-    const wide_float x = to_wide(r) * k;
-    const wide_float v = fn == trig_fn::sin ? wide_sin_cos(x, false)
-                       : fn == trig_fn::cos ? wide_sin_cos(x, true)
-                       : fn == trig_fn::tan ? wide_sin_cos(x, false) / wide_sin_cos(x, true)
-                                            : wide_sin_cos(x, true) / wide_sin_cos(x, false);
-    return to_nearest<double>(v);
+    return to_nearest<double>(wide_trig(to_wide(r) * k, fn));
 }
 
 }  // namespace cxform::detail

@@ -24,6 +24,9 @@ struct wide_float {
     bool neg;
 };
 
+/// 1 as a wide_float.
+inline constexpr wide_float wide_one{{std::uint64_t(1) << 63, 0, 0}, 0, false};
+
 [[nodiscard]] constexpr bool is_zero(const wide_float& a) noexcept {
     return (a.m[0] | a.m[1] | a.m[2]) == 0;
 }
@@ -184,9 +187,9 @@ template <class T>
 /// (relative error 2^-52, 2^-104, then the truncations' ~2^-188), times a, scaled by 2^-e(b):
 /// error below 2^-186, any exponents.
 [[nodiscard]] constexpr wide_float operator/(const wide_float& a, const wide_float& b) noexcept {
-    const wide_float one{{std::uint64_t(1) << 63, 0, 0}, 0, false}, bm{{b.m[0], b.m[1], b.m[2]}, 0, false};
+    const wide_float bm{{b.m[0], b.m[1], b.m[2]}, 0, false};
     wide_float y = to_wide(1.0 / to_nearest<double>(bm));
-    for (int i = 0; i < 2; ++i) y = y + y * (one - bm * y);
+    for (int i = 0; i < 2; ++i) y = y + y * (wide_one - bm * y);
     wide_float q = a * y;
     q.e -= b.e;
     q.neg = a.neg != b.neg;
