@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "../scalar.hpp"
+#include "detail/correct_rounding.hpp"
 #include "detail/float_rounding.hpp"
 #include "detail/float_trig_int.hpp"
 #include "detail/fp.hpp"
@@ -109,36 +110,6 @@ constexpr sincos_result<T> sincos_impl(T x) noexcept {
 // double: correctly rounded. The fast path (sin_cos_table_kernel, within 2^-68.9 with the
 // reduction) decides when rounds_clearly says so, the accurate path (trig_accurate.hpp) otherwise.
 // Plain overloads rather than branches of the templates, for Clang's constexpr step count.
-
-// GCC folds __builtin_sin, __builtin_cos and __builtin_tan in constant expressions correctly
-// rounded (with MPFR), so they give the bits of the functions below, which are correctly
-// rounded too, at a sixth of the constant-evaluation cost: a constant evaluation of a finite
-// argument takes the builtin whenever GCC folds it (and cxform's own code where it declines,
-// and always on Clang, which does not fold them). static_tests/math_gcc_folding.cpp checks the
-// two against each other; CXFORM_DETAIL_NO_FOLDING_BUILTINS=1 turns the builtins off.
-#ifndef CXFORM_DETAIL_NO_FOLDING_BUILTINS
-#  define CXFORM_DETAIL_NO_FOLDING_BUILTINS 0
-#endif
-#if defined(__GNUC__) && !defined(__clang__) && !CXFORM_DETAIL_NO_FOLDING_BUILTINS
-#  define CXFORM_DETAIL_FOLDED(builtin, x) \
-      if (__builtin_is_constant_evaluated() && __builtin_constant_p(builtin(x))) return builtin(x);
-#else
-#  define CXFORM_DETAIL_FOLDED(builtin, x)
-#endif
-
-/// Ziv's rounding test: true when every value within rel |hi| of hi + lo rounds to the same
-/// double as hi + lo, so that, f(x) being that close, hi + lo is f(x) correctly rounded. rel is
-/// a power of two above the proved error bound by more than the 2^-106 |hi| that lo +- rel |hi|
-/// may lose to rounding (|lo| <= 2^-53 |hi|). The macro is the same test as an expression, for
-/// the functions below (a call costs Clang two constexpr steps).
-#define CXFORM_DETAIL_ROUNDS_CLEARLY(k, rel)                                                       \
-    ((k).hi + ((k).lo + (rel) * ((k).hi < 0.0 ? -(k).hi : (k).hi)) <=                              \
-         (k).hi + ((k).lo - (rel) * ((k).hi < 0.0 ? -(k).hi : (k).hi)) &&                          \
-     (k).hi + ((k).lo + (rel) * ((k).hi < 0.0 ? -(k).hi : (k).hi)) >=                              \
-         (k).hi + ((k).lo - (rel) * ((k).hi < 0.0 ? -(k).hi : (k).hi)))
-constexpr bool rounds_clearly(dd<double> k, double rel) noexcept {
-    return CXFORM_DETAIL_ROUNDS_CLEARLY(k, rel);
-}
 
 // The fast paths' error bounds for rounds_clearly: the kernel's 2^-69.4 (trig_kernels.hpp,
 // sin_cos_table_kernel) plus the reduction's 2^-70.6 (reduce_medium: each stage is kept only
@@ -329,8 +300,6 @@ CXFORM_DETAIL_MATH_OVERLOADS(1, tan)
 
 }  // namespace cxform
 
-#undef CXFORM_DETAIL_FOLDED
-#undef CXFORM_DETAIL_ROUNDS_CLEARLY
 #undef CXFORM_DETAIL_REDUCED
 
 CXFORM_FP_END
