@@ -187,6 +187,21 @@ static_assert(cxform::cos(0x1.0346a25a58d14p-20) == 0x1.fffffffffef97p-1);
 static_assert(cxform::tan(0x1.07ab3a02f73c2p-4) == 0x1.08089d991cf96p-4);
 static_assert(cxform::sincos(-0x1.005023d32fee5p+1).sin == -0x1.d109ad145c88fp-1);
 
+// double atan, asin, acos and atan2 likewise (math/inverse_trig.hpp): CORE-MATH's binary64 hard
+// cases where the fast path's rounding test fails and the accurate path
+// (math/detail/inverse_trig_accurate.hpp) decides, with MPFR's correctly rounded values; and two
+// quotients that are exact subnormal midpoints, which round toward zero (ties-to-even would give
+// 0x1p-1022 and 0x0.0000000000002p-1022).
+static_assert(cxform::atan(0x1.000321dec01a8p-10) == 0x1.00031c8938d9ep-10);
+static_assert(cxform::atan(-0x1.002a1bf91d1aep+2) == -0x1.5372b040512dcp+0);
+static_assert(cxform::asin(0x1.021e9520a507cp-1) == 0x1.0e8887427e054p-1);
+static_assert(cxform::acos(0x1.c15aa293be744p-1) == 0x1.ffde10d37aca4p-2);
+static_assert(cxform::acos(-0x1.c15aa293be744p-1) == 0x1.5223f329d3784p+1);
+static_assert(cxform::acos(-0x1.fd672cece675dp-41) == 0x1.921fb54443d03p+0);
+static_assert(cxform::atan2(-0x1.49343d4e26bb6p+53, 0x1.d786165a1b544p+51) == -0x1.3a18eab6b8e0dp+0);
+static_assert(cxform::atan2(0x1.fffffffffffffp-356, 0x1p+667) == 0x0.fffffffffffffp-1022);
+static_assert(cxform::atan2(0x0.0000000000003p-1022, 2.0) == 0x0.0000000000001p-1022);
+
 // The integer float path of targets without a double FPU (math/detail/float_trig_int.hpp) gives
 // the double path's (correctly rounded) bits in constant expressions too.
 constexpr bool integer_path_agrees(float x) {

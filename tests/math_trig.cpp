@@ -149,6 +149,21 @@ TEST_CASE("math: double sin, cos, tan are correctly rounded at run time where th
     CHECK(cxform::sincos(opaque(0x1.0346a25a58d14p-20)).cos == 0x1.fffffffffef97p-1);
 }
 
+TEST_CASE("math: double atan, asin, acos, atan2 are correctly rounded at run time where the fast path cannot decide", "[math]") {
+    // static_tests/math_special.cpp holds the same cases in constant expressions; the values are
+    // MPFR's (CORE-MATH's hard cases; tests/math_mpfr checks ~2,000 per function against MPFR),
+    // the last two exact subnormal midpoints (they round toward zero).
+    CHECK(cxform::atan(opaque(0x1.000321dec01a8p-10)) == 0x1.00031c8938d9ep-10);
+    CHECK(cxform::atan(opaque(-0x1.002a1bf91d1aep+2)) == -0x1.5372b040512dcp+0);
+    CHECK(cxform::asin(opaque(0x1.021e9520a507cp-1)) == 0x1.0e8887427e054p-1);
+    CHECK(cxform::acos(opaque(0x1.c15aa293be744p-1)) == 0x1.ffde10d37aca4p-2);
+    CHECK(cxform::acos(opaque(-0x1.c15aa293be744p-1)) == 0x1.5223f329d3784p+1);
+    CHECK(cxform::acos(opaque(-0x1.fd672cece675dp-41)) == 0x1.921fb54443d03p+0);
+    CHECK(cxform::atan2(opaque(-0x1.49343d4e26bb6p+53), opaque(0x1.d786165a1b544p+51)) == -0x1.3a18eab6b8e0dp+0);
+    CHECK(cxform::atan2(opaque(0x1.fffffffffffffp-356), opaque(0x1p+667)) == 0x0.fffffffffffffp-1022);
+    CHECK(cxform::atan2(opaque(0x0.0000000000003p-1022), opaque(2.0)) == 0x0.0000000000001p-1022);
+}
+
 TEST_CASE("math: bit tools at run time agree with the C library exactly", "[math]") {
     auto rng = cxform_test::make_rng(7);
     std::uniform_real_distribution<double> d(-1e6, 1e6);

@@ -14,10 +14,12 @@
 //   math_accuracy --atan2-dd-error <n>      the float atan2's double-double paths against MPFR
 //   math_accuracy --trig-fast-error <n>     double sin/cos/tan: the fast path's and the accurate
 //                                           path's errors against MPFR, and the fallback rate
+//   math_accuracy --atan-fast-error <n>     the same for double atan, atan2, asin and acos
 //   math_accuracy --double-cr-unit deg|turn <n>  double sin/cos/tan of degrees or turns: 4n
 //                                           inputs of four kinds against MPFR's sinu/cosu/tanu
 //   math_accuracy --double-cr <fn> <dir> <n>  double: a hard-to-round list (dir/<fn>.wc) and n
-//                                           random inputs against the correctly rounded value
+//                                           random inputs (half uniform over the encodings, half
+//                                           in value on [-8, 8]) against the correctly rounded value
 #include <cxform/angle.hpp>
 #include <cxform/math.hpp>
 #include <cxform/math/detail/float_trig_int.hpp>
@@ -494,6 +496,91 @@ int atan2_dd_error(long n) {
 // their proofs leave that much room),
 // of the 192-bit accurate path (below 2^-182), and how often the test sends a call to the
 // accurate path.
+// Double atan, atan2, asin, acos (math/detail/atan_kernel.hpp): atan_table_kernel's error, and
+// the octant's (octant_angle), against MPFR at 600 bits on n inputs of each kind: atan of [0, 1]
+// (n / 1) and of (1, 2^56] (1 / x); atan2's n / d over all octants with ratios log-uniform in
+// [2^-56, 1]; quotients within a few ulps of the table's k/256 and of the midpoints between
+// them; asin's and acos's x / sqrt(1 - x^2) (sqrt_one_minus_square), x uniform and near 1; and
+// the accurate path (wide_atan) on the same inputs. Reports the largest relative errors, which
+// must stay below half of atan_fast_bound (2^-182 for the accurate path), and how often the
+// rounding test sends a call to the accurate path.
+int atan_fast_error(long n) {
+    using namespace cxform::detail;
+    std::mt19937_64 g(20261222);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    double worst_kernel = 0, worst_octant = 0, worst_wide = 0;
+    long runs = 0, fallbacks = 0;
+    mpfr_t e, t, h;
+    mpfr_inits2(600, e, t, h, static_cast<mpfr_ptr>(nullptr));
+    auto rel_wide = [&](const wide_float& w) {
+        cxform_mpfr::set_wide(t, w);
+        mpfr_sub(t, t, e, MPFR_RNDN);
+        mpfr_div(t, t, e, MPFR_RNDN);
+        return std::fabs(mpfr_get_d(t, MPFR_RNDN));
+    };
+    for (int kind = 0; kind < 5; ++kind)
+        for (long i = 0; i < n; ++i) {
+            dd<double> num{}, den{1.0, 0.0};
+            wide_float wn{}, wd = wide_one;
+            if (kind == 0) num.hi = unit(g);
+            if (kind == 1) num.hi = 1.0, den.hi = std::ldexp(1.0 + unit(g), static_cast<int>(g() % 56));
+            if (kind == 2) {
+                den.hi = 1.0 + unit(g);
+                num.hi = std::ldexp(den.hi * unit(g), -static_cast<int>(g() % 56));
+            }
+            if (kind == 3) {
+                const double c = static_cast<double>(g() % 513) / 512;  // table points and midpoints
+                num.hi = std::nextafter(c, (g() & 1) ? 0.0 : 2.0);
+                for (int u = static_cast<int>(g() % 8); u > 0; --u) num.hi = std::nextafter(num.hi, 2.0);
+                if (!(num.hi <= 1.0)) continue;
+            }
+            if (kind == 4) {
+                const double x = (g() & 1) ? unit(g) : 1.0 - std::ldexp(unit(g), -static_cast<int>(g() % 53));
+                if (!(x >= 0x1p-27 && x < 1.0)) continue;
+                const dd<double> s = sqrt_one_minus_square(x);
+                const bool steep = x > s.hi;
+                num = steep ? s : dd<double>{x, 0.0};
+                den = steep ? dd<double>{x, 0.0} : s;
+                const wide_float sw = wide_sqrt_one_minus_square(x, s.hi);
+                wn = steep ? sw : to_wide(x);
+                wd = steep ? to_wide(x) : sw;
+                mpfr_set_d(t, x, MPFR_RNDN);
+                (steep ? mpfr_acos : mpfr_asin)(e, t, MPFR_RNDN);
+            } else {
+                if (!(num.hi >= 0x1p-60)) continue;
+                wn = to_wide(num.hi);
+                wd = to_wide(den.hi);
+                mpfr_set_d(t, num.hi, MPFR_RNDN);
+                mpfr_set_d(h, den.hi, MPFR_RNDN);
+                mpfr_atan2(e, t, h, MPFR_RNDN);
+            }
+            const dd<double> a = atan_table_kernel(num, den);
+            worst_kernel = std::max(worst_kernel, relative_error(a, e, t));
+            worst_wide = std::max(worst_wide, rel_wide(wide_atan(wn, wd)));
+            // Each octant: m pi/2 -+ a against MPFR's m pi/2 -+ atan.
+            for (int m = 0; m < 3; ++m)
+                for (bool minus : {false, true}) {
+                    if (m == 0 && minus) continue;
+                    mpfr_const_pi(h, MPFR_RNDN);
+                    mpfr_mul_d(h, h, 0.5 * m, MPFR_RNDN);
+                    (minus ? mpfr_sub : mpfr_add)(h, h, e, MPFR_RNDN);
+                    const dd<double> o = octant_angle(a, m, minus);
+                    mpfr_swap(h, e);
+                    worst_octant = std::max(worst_octant, relative_error(o, e, t));
+                    mpfr_swap(h, e);
+                    fallbacks += !rounds_clearly(o, atan_fast_bound);
+                    ++runs;
+                }
+        }
+    mpfr_clears(e, t, h, static_cast<mpfr_ptr>(nullptr));
+    std::printf("double atan/atan2/asin/acos, %ld angles: fast path max relative error kernel 2^%.2f, with "
+                "the octant 2^%.2f (bound 2^%.0f); accurate path 2^%.2f; accurate path taken %ld times\n", runs,
+                std::log2(worst_kernel), std::log2(worst_octant), std::log2(atan_fast_bound), std::log2(worst_wide),
+                fallbacks);
+    return worst_kernel < atan_fast_bound / 2 && worst_octant < atan_fast_bound / 2 && worst_wide < 0x1p-182 ? 0
+                                                                                                          : 1;
+}
+
 int trig_fast_error(long n) {
     using namespace cxform::detail;
     std::mt19937_64 g(20261221);
@@ -565,7 +652,9 @@ int double_cr(const char* fname, const char* dir, long n_random) {
         const double cr = cxform_mpfr::correctly_rounded(f, x, y);
         ++n;
         if (std::bit_cast<std::uint64_t>(got) != std::bit_cast<std::uint64_t>(cr) && !(std::isnan(got) && std::isnan(cr))) {
-            ++bad;
+            if (++bad <= 10)  // the first few, to stderr
+                std::fprintf(stderr, "  %s(%a%s%a) = %a, correctly rounded %a\n", fname, f == fn::atan2 ? y : x,
+                             f == fn::atan2 ? ", " : "", f == fn::atan2 ? x : 0.0, got, cr);
             mx = std::max(mx, cxform_mpfr::ulp_error(f, got, x, y));
         }
     };
@@ -598,11 +687,17 @@ int double_cr(const char* fname, const char* dir, long n_random) {
     std::fclose(in);
     const long n_list = n, bad_list = bad;
     std::mt19937_64 g(20261219);
+    // Half of the random inputs uniform over the encodings, half uniform in value on [-8, 8]
+    // (asin, acos: [-1, 1]), where the kernels, not the limits, decide.
+    const double span = f == fn::asin || f == fn::acos ? 1.0 : 8.0;
+    std::uniform_real_distribution<double> value(-span, span);
     for (long i = 0; i < n_random;) {
         // asin, acos: bit 62 cleared keeps the exponent below 2^1, so x is uniform over the
         // encodings in (-2, 2); those in [-1, 1] are kept.
         const std::uint64_t mask = f == fn::asin || f == fn::acos ? 0xbfffffffffffffffull : ~0ull;
-        const double x = std::bit_cast<double>(g() & mask), y = std::bit_cast<double>(g());
+        const bool by_value = (i & 1) != 0;
+        const double x = by_value ? value(g) : std::bit_cast<double>(g() & mask),
+                     y = by_value ? value(g) : std::bit_cast<double>(g());
         if (!std::isfinite(x) || !std::isfinite(y) || (mask != ~0ull && !(std::fabs(x) <= 1))) continue;
         check(y, x);
         ++i;
@@ -658,6 +753,7 @@ int double_cr_unit(const char* unit, long n) {
 
 int main(int argc, char** argv) {
     if (argc == 3 && std::strcmp(argv[1], "--atan2-dd-error") == 0) return atan2_dd_error(std::atol(argv[2]));
+    if (argc == 3 && std::strcmp(argv[1], "--atan-fast-error") == 0) return atan_fast_error(std::atol(argv[2]));
     if (argc == 3 && std::strcmp(argv[1], "--trig-fast-error") == 0) return trig_fast_error(std::atol(argv[2]));
     if (argc == 4 && std::strcmp(argv[1], "--double-cr-unit") == 0 &&
         (std::strcmp(argv[2], "deg") == 0 || std::strcmp(argv[2], "turn") == 0))

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Double correct rounding, measured: for each function, every input of CORE-MATH's public
-# hard-to-round list (with -x; atan2 with its sign and swap variants) and N random inputs over
-# the whole range against MPFR (math_accuracy --double-cr), the functions spread over the cores.
+# hard-to-round list (with -x; atan2 with its sign and swap variants) and N random inputs (half
+# uniform over the encodings of the whole range, half uniform in value on [-8, 8], asin and acos
+# [-1, 1]) against MPFR (math_accuracy --double-cr), the functions spread over the cores.
 #   bench/math/double_cr.sh BUILD_DIR [WC_DIR] [N] [FN...]
 # BUILD_DIR: a build with the benchmarks (cmake --workflow --preset bench); WC_DIR: the lists
 # (default ../shared/data/worst-cases beside the repository); N: random inputs per function

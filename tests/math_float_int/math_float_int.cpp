@@ -65,12 +65,12 @@ float double_path(double (*impl)(double), float x, const std::array<cxform::deta
     return CXFORM_DETAIL_FLOAT_RESULT(x, y, list);
 }
 namespace cxd = cxform::detail;
-float sin_double_path(float x) { return double_path(cxd::sin_impl<double>, x, cxd::sin_float_corrections); }
-float cos_double_path(float x) { return double_path(cxd::cos_impl<double>, x, cxd::cos_float_corrections); }
-float tan_double_path(float x) { return double_path(cxd::tan_impl<double>, x, cxd::tan_float_corrections); }
-float atan_double_path(float x) { return double_path(cxd::atan_impl<double>, x, cxd::atan_float_corrections); }
-float asin_double_path(float x) { return double_path(cxd::asin_impl<double>, x, cxd::asin_float_corrections); }
-float acos_double_path(float x) { return double_path(cxd::acos_impl<double>, x, cxd::acos_float_corrections); }
+float sin_double_path(float x) { return double_path(static_cast<double (*)(double)>(cxd::sin_impl), x, cxd::sin_float_corrections); }
+float cos_double_path(float x) { return double_path(static_cast<double (*)(double)>(cxd::cos_impl), x, cxd::cos_float_corrections); }
+float tan_double_path(float x) { return double_path(static_cast<double (*)(double)>(cxd::tan_impl), x, cxd::tan_float_corrections); }
+float atan_double_path(float x) { return double_path(static_cast<double (*)(double)>(cxd::atan_impl), x, cxd::atan_float_corrections); }
+float asin_double_path(float x) { return double_path(static_cast<double (*)(double)>(cxd::asin_impl), x, cxd::asin_float_corrections); }
+float acos_double_path(float x) { return double_path(static_cast<double (*)(double)>(cxd::acos_impl), x, cxd::acos_float_corrections); }
 // sin, cos and tan of an angle in degrees or turns on the double path (angle.hpp's).
 struct unit3 {
     float s, c, t;

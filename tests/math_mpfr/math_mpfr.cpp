@@ -66,10 +66,10 @@ template <class T>
 void check(const char* tname, fn f, double lo, double hi, bool log_scale, int n, std::mt19937_64& g) {
     std::uniform_real_distribution<double> d(lo, hi);
     double mx = 0, sum = 0;
-    // sqrt and the float functions are correctly rounded (the unary ones: every input checked by
-    // bench/math/exhaustive_float.sh; atan2: atan2_float's proof, and the hard cases below); the
-    // rest within 1 ulp.
-    const bool exact = f == fn::sqrt || std::is_same_v<T, float>;
+    // sqrt and the float and double functions are correctly rounded (the float unary ones: every
+    // input checked by bench/math/exhaustive_float.sh; float atan2: atan2_float's proof, and the
+    // hard cases below; double: bench/math/double_cr.sh); long double within 1 ulp.
+    const bool exact = f == fn::sqrt || std::is_same_v<T, float> || std::is_same_v<T, double>;
     const double tol = exact ? 0.5 : 1.0;
     for (int i = 0; i < n; ++i) {
         T x = log_scale ? static_cast<T>(std::exp2(d(g))) : static_cast<T>(d(g));
@@ -187,7 +187,7 @@ void wide_float_checks() {
     std::printf("wide_float: %ld results, %ld outside their bounds\n", n, bad);
 }
 
-// The first 64 binary64 sin, cos and tan hard cases (CMake copies them from hard_cases/),
+// The first 64 binary64 hard cases of each function (CMake copies them from hard_cases/),
 // evaluated in constant expressions: correctly rounded at compile time too.
 constexpr double sin_hard[] = {
 #include "sin_hard.inc"
@@ -198,8 +198,23 @@ constexpr double cos_hard[] = {
 constexpr double tan_hard[] = {
 #include "tan_hard.inc"
 };
-template <std::size_t N, class F>
-constexpr std::array<double, N> evaluate(const double (&x)[N], F f) {
+constexpr double asin_hard[] = {
+#include "asin_hard.inc"
+};
+constexpr double acos_hard[] = {
+#include "acos_hard.inc"
+};
+constexpr double atan_hard[] = {
+#include "atan_hard.inc"
+};
+struct point_d {
+    double y, x;
+};
+constexpr point_d atan2_hard[] = {
+#include "atan2_hard.inc"
+};
+template <class P, std::size_t N, class F>
+constexpr std::array<double, N> evaluate(const P (&x)[N], F f) {
     std::array<double, N> r{};
     for (std::size_t i = 0; i < N; ++i) r[i] = f(x[i]);
     return r;
@@ -207,6 +222,11 @@ constexpr std::array<double, N> evaluate(const double (&x)[N], F f) {
 constexpr auto sin_hard_ct = evaluate(sin_hard, [](double x) { return cxform::sin(x); });
 constexpr auto cos_hard_ct = evaluate(cos_hard, [](double x) { return cxform::cos(x); });
 constexpr auto tan_hard_ct = evaluate(tan_hard, [](double x) { return cxform::tan(x); });
+constexpr auto asin_hard_ct = evaluate(asin_hard, [](double x) { return cxform::asin(x); });
+constexpr auto acos_hard_ct = evaluate(acos_hard, [](double x) { return cxform::acos(x); });
+constexpr auto atan_hard_ct = evaluate(atan_hard, [](double x) { return cxform::atan(x); });
+constexpr auto atan2_hard_ct = evaluate(atan2_hard, [](point_d p) { return cxform::atan2(p.y, p.x); });
+static_assert(sin_hard_ct.size() == 64 && asin_hard_ct.size() == 64 && atan2_hard_ct.size() == 64);
 
 // Reads a hard-case file: one input per line (`y,x` for atan2), `#` comments; "nan", "inf" and
 // signed zeros as strtod spells them.
@@ -235,9 +255,9 @@ std::vector<std::vector<double>> read_cases(const std::string& path) {
     return out;
 }
 
-// The hard-case subset: float atan2 and double sin, cos, tan correctly rounded (run time, and
-// compile time above), the other binary64 functions within 1 ulp, with the count not correctly
-// rounded printed.
+// The hard-case subset: float atan2 and every double function correctly rounded (run time, and
+// compile time above), each within 1 ulp in any case, with the count not correctly rounded
+// printed.
 void hard_cases(const std::string& dir) {
     {
         const auto cases = read_cases(dir + "/atan2f.txt");
@@ -273,18 +293,27 @@ void hard_cases(const std::string& dir) {
         std::printf("float  atan2  hard cases: %ld results (%zu of them compile-time), %ld not correctly rounded\n",
                     n, atan2f_hard_n, wrong);
     }
-    for (fn f : {fn::sin, fn::cos, fn::tan}) {
-        const double* x = f == fn::sin ? sin_hard : f == fn::cos ? cos_hard : tan_hard;
-        const auto& ct = f == fn::sin ? sin_hard_ct : f == fn::cos ? cos_hard_ct : tan_hard_ct;
-        for (std::size_t i = 0; i < ct.size(); ++i) {
-            const double cr = cxform_mpfr::correctly_rounded(f, x[i], 0.0);
-            if (!same_bits(ct[i], cr) && failures++ < 20)
+    const struct {
+        fn f;
+        const double* x;
+        const std::array<double, 64>& ct;
+    } compile_time[] = {{fn::sin, sin_hard, sin_hard_ct},    {fn::cos, cos_hard, cos_hard_ct},
+                        {fn::tan, tan_hard, tan_hard_ct},    {fn::asin, asin_hard, asin_hard_ct},
+                        {fn::acos, acos_hard, acos_hard_ct}, {fn::atan, atan_hard, atan_hard_ct}};
+    for (const auto& t : compile_time)
+        for (std::size_t i = 0; i < t.ct.size(); ++i) {
+            const double cr = cxform_mpfr::correctly_rounded(t.f, t.x[i], 0.0);
+            if (!same_bits(t.ct[i], cr) && failures++ < 20)
                 std::printf("FAIL hard double %s(%a) in a constant expression = %a, correctly rounded %a\n",
-                            name(f).data(), x[i], ct[i], cr);
+                            name(t.f).data(), t.x[i], t.ct[i], cr);
         }
+    for (std::size_t i = 0; i < atan2_hard_ct.size(); ++i) {
+        const double cr = cxform_mpfr::correctly_rounded(fn::atan2, atan2_hard[i].x, atan2_hard[i].y);
+        if (!same_bits(atan2_hard_ct[i], cr) && failures++ < 20)
+            std::printf("FAIL hard double atan2(%a, %a) in a constant expression = %a, correctly rounded %a\n",
+                        atan2_hard[i].y, atan2_hard[i].x, atan2_hard_ct[i], cr);
     }
     for (fn f : {fn::sin, fn::cos, fn::tan, fn::asin, fn::acos, fn::atan, fn::atan2}) {
-        const bool must_round_correctly = f == fn::sin || f == fn::cos || f == fn::tan;
         const auto cases = read_cases(dir + "/" + std::string(name(f)) + ".txt");
         long n = 0, not_cr = 0;
         double mx = 0;
@@ -305,8 +334,9 @@ void hard_cases(const std::string& dir) {
                 const double e = cxform_mpfr::ulp_error(f, got, p[1], p[0]);
                 ++n;
                 not_cr += !same_bits(got, cr);
-                if (must_round_correctly && !same_bits(got, cr) && failures++ < 20)
-                    std::printf("FAIL hard double %s(%a) = %a, correctly rounded %a\n", name(f).data(), p[1], got, cr);
+                if (!same_bits(got, cr) && failures++ < 20)
+                    std::printf("FAIL hard double %s(%a, %a) = %a, correctly rounded %a\n", name(f).data(), p[0], p[1],
+                                got, cr);
                 if (e > mx) mx = e;
                 if (e > 1.0 && failures++ < 20)
                     std::printf("FAIL hard double %s(%a, %a): %.3f ulp\n", name(f).data(), p[0], p[1], e);

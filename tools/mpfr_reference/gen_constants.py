@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Generates include/cxform/math/detail/constants.hpp: the split pi/2 chains for Cody-Waite
-reduction, the bits of 2/pi for Payne-Hanek, the hi/lo tables of the inverse-trig kernel and of
-double's correctly rounded sine and cosine,
+reduction, the bits of 2/pi for Payne-Hanek, the hi/lo tables of the inverse-trig kernels and of
+double's correctly rounded sine and cosine, the 192-bit constants of the accurate paths,
 for double (53-bit), x87 long double (64-bit) and IEEE binary128 long double (113-bit, AArch64 and
 RISC-V Linux). Exact rational arithmetic on 20000-bit
 approximations of pi (mpmath); every printed constant is an exact dyadic rational.
@@ -154,6 +154,36 @@ def main():
             heads += [lit(h27, ""), lit(rest, "")]
         print("    {" + ", ".join(row + heads) + "},")
     print("};")
+    # atan(k/256), k = 0..256, as hi + lo: the leading term of double's correctly rounded
+    # inverse-trig fast path (atan_kernel.hpp, atan_table_kernel).
+    n = 257
+    print("\n// atan(k/256) for k = 0..256: {hi, lo}, hi rounded to nearest and lo the rounded rest")
+    print("// (|error| <= 2^-106 relative).")
+    print(f"inline constexpr double atan_table[{n}][2] = {{")
+    for k in range(n):
+        v = mpmath.atan(mpmath.mpf(k) / 256)
+        hi = round_bits(v, 53)
+        lo = round_bits(v - val(hi), 53)
+        print(f"    {{{lit(hi, '')}, {lit(lo, '')}}},")
+    print("};")
+    # atan(k/8), k = 1..8, as 192-bit mantissas (truncated) and exponents, for the accurate
+    # path of the inverse trigonometric functions (inverse_trig_accurate.hpp, wide_float).
+    print("\n// atan(k/8) for k = 1..8 for the inverse-trig accurate path: 192-bit mantissas (big-endian")
+    print("// 64-bit limbs, truncated) and exponents e, value m 2^(e - 191).")
+    rows, exps = [], []
+    for k in range(1, 9):
+        v = mpmath.atan(mpmath.mpf(k) / 8)
+        m, e = mpmath.frexp(v)
+        big = int(mpmath.floor(v * mpmath.mpf(2) ** (192 - int(e))))
+        assert big >> 191 == 1
+        rows.append("{" + ", ".join(f"0x{(big >> (64 * (2 - i))) & 0xffffffffffffffff:016x}u"
+                                    for i in range(3)) + "}")
+        exps.append(str(int(e) - 1))
+    print("inline constexpr std::uint64_t atan_eighths_bits192[8][3] = {")
+    for r in rows:
+        print(f"    {r},")
+    print("};")
+    print("inline constexpr int atan_eighths_exponent[8] = {" + ", ".join(exps) + "};")
     print("\n}  // namespace cxform::detail")
 
 

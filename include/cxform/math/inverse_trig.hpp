@@ -1,5 +1,5 @@
 // cxform — constexpr atan, atan2, asin, acos (float, double, x87 and binary128 long double),
-// results in radians.
+// results in radians; float and double correctly rounded.
 // Distributed under the Boost Software License, Version 1.0.
 #pragma once
 
@@ -9,11 +9,15 @@
 
 #include "../scalar.hpp"
 #include "bits.hpp"
+#include "detail/atan_kernel.hpp"
 #include "detail/constants.hpp"
+#include "detail/correct_rounding.hpp"
 #include "detail/float_rounding.hpp"
 #include "detail/float_trig_int.hpp"
 #include "detail/fp.hpp"
+#include "detail/inverse_trig_accurate.hpp"
 #include "detail/overloads.hpp"
+#include "detail/wide_float.hpp"
 #include "sqrt.hpp"
 
 CXFORM_FP_BEGIN
@@ -131,37 +135,156 @@ constexpr T atan_impl(T x) noexcept {
     return x < T(0) ? -r : r;
 }
 
+/// atan2 where y or x is zero, infinite or NaN (Annex F), exact or a constant rounded once.
 template <class T>
-constexpr T atan2_impl(T y, T x) noexcept {
+constexpr T atan2_special(T y, T x) noexcept {
     using C = trig_constants<T>;
     constexpr T inf = std::numeric_limits<T>::infinity();
     if (is_nan(x) || is_nan(y)) return std::numeric_limits<T>::quiet_NaN();
     const bool yneg = signbit(y), xneg = signbit(x);
     const T ay = yneg ? -y : y, ax = xneg ? -x : x;
+    const T r = exactly_equal(ay, T(0)) ? (xneg ? C::pi_hi : T(0))  // (±0, -0 or x < 0) = ±pi
+              : exactly_equal(ay, inf)  ? (exactly_equal(ax, inf) ? (xneg ? T(3) * C::pio4_hi : C::pio4_hi)
+                                                                  : C::pio2_hi)
+              : exactly_equal(ax, inf)  ? (xneg ? C::pi_hi : T(0))
+                                        : C::pio2_hi;  // x = ±0
+    return yneg ? -r : r;
+}
+
+template <class T>
+constexpr T atan2_impl(T y, T x) noexcept {
+    using C = trig_constants<T>;
+    constexpr T inf = std::numeric_limits<T>::infinity();
+    const bool yneg = y < T(0), xneg = x < T(0);
+    const T ay = yneg ? -y : y, ax = xneg ? -x : x;
+    if (!(ay > T(0) && ay < inf && ax > T(0) && ax < inf)) return atan2_special(y, x);
     T r;
-    if (exactly_equal(ay, T(0))) {
-        r = xneg ? C::pi_hi : T(0);  // atan2(±0, -0 or x < 0) = ±pi; (±0, +0 or x > 0) = ±0
-    } else if (exactly_equal(ay, inf)) {
-        r = exactly_equal(ax, inf) ? (xneg ? T(3) * C::pio4_hi : C::pio4_hi) : C::pio2_hi;
-    } else if (exactly_equal(ax, inf)) {
-        r = xneg ? C::pi_hi : T(0);
-    } else if (exactly_equal(ax, T(0))) {
-        r = C::pio2_hi;
+    const int ey = detail::exponent_of(ay), ex = detail::exponent_of(ax);
+    if (ey - ex > digits<T> + 3) {
+        r = C::pio2_hi;  // pi/2 -+ a quotient below 2^-(p+2): rounds to pi/2
+    } else if (ex - ey > digits<T> + 3) {
+        // atan(q) = q (1 - q^2/3 ...) rounds to q; beside pi it vanishes.
+        r = xneg ? C::pi_hi + (C::pi_lo - ay / ax) : ay / ax;
     } else {
-        const int ey = detail::exponent_of(ay), ex = detail::exponent_of(ax);
-        if (ey - ex > digits<T> + 3) {
-            r = C::pio2_hi;  // pi/2 -+ a quotient below 2^-(p+2): rounds to pi/2
-        } else if (ex - ey > digits<T> + 3) {
-            // atan(q) = q (1 - q^2/3 ...) rounds to q; beside pi it vanishes.
-            r = xneg ? C::pi_hi + (C::pi_lo - ay / ax) : ay / ax;
-        } else {
-            const T ys = scale_by_pow2(ay, -ex), xs = scale_by_pow2(ax, -ex);  // exact, x in [1, 2)
-            dd<T> a = atan_ratio(dd<T>{ys, T(0)}, dd<T>{xs, T(0)});
-            if (xneg) a = pi_minus(a);
-            r = a.hi + a.lo;
-        }
+        const T ys = scale_by_pow2(ay, -ex), xs = scale_by_pow2(ax, -ex);  // exact, x in [1, 2)
+        dd<T> a = atan_ratio(dd<T>{ys, T(0)}, dd<T>{xs, T(0)});
+        if (xneg) a = pi_minus(a);
+        r = a.hi + a.lo;
     }
     return yneg ? -r : r;
+}
+
+// double: correctly rounded. The fast path (atan_table_kernel, within 2^-69.1) decides when
+// rounds_clearly says so, the accurate path (inverse_trig_accurate.hpp) otherwise. Plain
+// overloads rather than branches of the templates, for Clang's constexpr step count.
+
+/// The fast path's error bound for rounds_clearly: atan_table_kernel's 2^-69.1; octant_angle
+/// adds 2^-105 (its base m pi/2 is at least twice the angle it adds or subtracts), and asin's and
+/// acos's sqrt(1 - x^2) in double-double (2^-103) moves atan(n / d) relatively by less than
+/// that. Measured: `math_accuracy --atan-fast-error` (docs/math.md).
+inline constexpr double atan_fast_bound = 0x1p-68;
+
+constexpr double atan_impl(double x) noexcept {
+    if (is_nan(x)) return std::numeric_limits<double>::quiet_NaN();
+    const double ax = x < 0.0 ? -x : x;
+    if (ax < 0x1p-27) return x;  // atan x = x - x^3/3 rounds to x
+    // pi/2 - 1/x with 1/x below 2^-56 (1/16 ulp) beside pio2_lo (0.28 ulp): rounds to pio2_hi.
+    if (ax > 0x1p56) return x < 0.0 ? -trig_constants<double>::pio2_hi : trig_constants<double>::pio2_hi;
+    CXFORM_DETAIL_FOLDED(__builtin_atan, x)
+    const dd<double> a = ax <= 1.0 ? atan_table_kernel({ax, 0.0}, {1.0, 0.0})
+                                   : octant_angle(atan_table_kernel({1.0, 0.0}, {ax, 0.0}), 1.0, true);
+    const double r = CXFORM_DETAIL_ROUNDS_CLEARLY(a, atan_fast_bound) ? a.hi + a.lo
+                   : ax <= 1.0 ? inverse_trig_accurate(to_wide(ax), wide_one, 0, false)
+                               : inverse_trig_accurate(wide_one, to_wide(ax), 1, true);
+    return x < 0.0 ? -r : r;
+}
+
+/// y / x for 0 < y < x 2^-55.6 (finite), as atan(y / x) correctly rounded: atan q = q - q^3/3
+/// lies within q 2^-112.8 below q, while q, a quotient of two 53-bit integers times a power of
+/// two, is exactly representable, exactly a midpoint (subnormal results only), or at least
+/// q 2^-107 from both kinds (the numerator of q - m is a nonzero integer times a power of two
+/// no smaller than q 2^-107 over the denominator). So atan q rounds as q does, except that an
+/// exact midpoint rounds toward zero: when q rounded up to even, q - 2^-1074.
+constexpr double atan_of_tiny_quotient(double y, double x) noexcept {
+    const double q = y / x;
+    if (!(q <= 0x1p-1022)) return q;  // normal results (and 2^-1022, rounded up from below)
+    const wide_float below = to_wide(q) - wide_float{{std::uint64_t(1) << 63, 0, 0}, -1075, false},
+                     p = below * to_wide(x), wy = to_wide(y);
+    const bool midpoint = p.e == wy.e && p.m[0] == wy.m[0] && p.m[1] == wy.m[1] && p.m[2] == wy.m[2] && !p.neg;
+    return midpoint ? q - std::numeric_limits<double>::denorm_min() : q;
+}
+
+constexpr double atan2_impl(double y, double x) noexcept {
+    using C = trig_constants<double>;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const bool yneg = y < 0.0, xneg = x < 0.0;
+    const double ay = yneg ? -y : y, ax = xneg ? -x : x;
+    if (!(ay > 0.0 && ay < inf && ax > 0.0 && ax < inf)) return atan2_special(y, x);
+    CXFORM_DETAIL_FOLDED(__builtin_atan2, y, x)
+    double r;
+    // The quotient's extremes by products that cannot overflow (2^-56 times y or x, within a
+    // quarter of the product where it is subnormal, and 0 only where no quotient that far out
+    // exists: 2^-1074 / x > 2^-56 for x < 2^-1018).
+    if (ax < 0x1p-56 * ay) {
+        r = C::pio2_hi;  // pi/2 -+ a quotient below 2^-55.6 (1/12 ulp) beside pio2_lo (0.28 ulp)
+    } else if (ay < 0x1p-56 * ax) {
+        // pi - q: q below 2^-55.6 (1/24 ulp) beside pi_lo (0.28 ulp) rounds to pi_hi.
+        r = xneg ? C::pi_hi : atan_of_tiny_quotient(ay, ax);
+    } else {
+        // |y / x| in [2^-56.4, 2^56.4]; far from 1, both are scaled exactly so that x is in
+        // [1, 2) (atan_table_kernel's range). The octant: m pi/2 -+ atan(n / d), n <= d.
+        const bool scaled = !(ax >= 0x1p-300 && ax <= 0x1p300);
+        const double xs = scaled ? scale_by_pow2(ax, -exponent_of(ax)) : ax,
+                     ys = scaled ? scale_by_pow2(ay, -exponent_of(ax)) : ay;
+        const bool steep = ys > xs, minus = steep != xneg;
+        const double n = steep ? xs : ys, d = steep ? ys : xs, m = steep ? 1.0 : xneg ? 2.0 : 0.0;
+        const dd<double> a = octant_angle(atan_table_kernel({n, 0.0}, {d, 0.0}), m, minus);
+        r = CXFORM_DETAIL_ROUNDS_CLEARLY(a, atan_fast_bound)
+                ? a.hi + a.lo
+                : inverse_trig_accurate(to_wide(n), to_wide(d), static_cast<int>(m), minus);
+    }
+    return yneg ? -r : r;
+}
+
+constexpr double asin_impl(double x) noexcept {
+    if (!(x >= -1.0 && x <= 1.0)) return std::numeric_limits<double>::quiet_NaN();
+    const double ax = x < 0.0 ? -x : x;
+    if (ax < 0x1p-27) return x;  // asin x = x + x^3/6 rounds to x
+    CXFORM_DETAIL_FOLDED(__builtin_asin, x)
+    double r = trig_constants<double>::pio2_hi;
+    if (!exactly_equal(ax, 1.0)) {
+        // asin x = atan(x / s), s = sqrt(1 - x^2); pi/2 - atan(s / x) above the diagonal.
+        const dd<double> s = sqrt_one_minus_square(ax);
+        const bool steep = ax > s.hi;
+        const dd<double> a = steep ? octant_angle(atan_table_kernel(s, {ax, 0.0}), 1.0, true)
+                                   : atan_table_kernel({ax, 0.0}, s);
+        r = CXFORM_DETAIL_ROUNDS_CLEARLY(a, atan_fast_bound)
+                ? a.hi + a.lo
+                : steep ? inverse_trig_accurate(wide_sqrt_one_minus_square(ax, s.hi), to_wide(ax), 1, true)
+                        : inverse_trig_accurate(to_wide(ax), wide_sqrt_one_minus_square(ax, s.hi), 0, false);
+    }
+    return x < 0.0 ? -r : r;
+}
+
+constexpr double acos_impl(double x) noexcept {
+    if (!(x >= -1.0 && x <= 1.0)) return std::numeric_limits<double>::quiet_NaN();
+    if (exactly_equal(x, 1.0)) return 0.0;
+    if (exactly_equal(x, -1.0)) return trig_constants<double>::pi_hi;
+    CXFORM_DETAIL_FOLDED(__builtin_acos, x)
+    // acos |x| = atan(s / |x|), s = sqrt(1 - x^2), or pi/2 - atan(|x| / s) below the diagonal;
+    // acos x = pi - acos |x| for x < 0. Below 2^-60, atan(|x| / s) is |x| to 2^-120.
+    const bool xneg = x < 0.0;
+    const double ax = xneg ? -x : x;
+    const dd<double> s = sqrt_one_minus_square(ax);
+    const bool flat = s.hi <= ax, minus = flat ? xneg : !xneg;
+    const double m = flat ? (xneg ? 2.0 : 0.0) : 1.0;
+    const dd<double> a = octant_angle(flat ? atan_table_kernel(s, {ax, 0.0})
+                                      : ax < 0x1p-60 ? dd<double>{ax, 0.0}
+                                                     : atan_table_kernel({ax, 0.0}, s),
+                                      m, minus);
+    return CXFORM_DETAIL_ROUNDS_CLEARLY(a, atan_fast_bound) ? a.hi + a.lo
+           : flat ? inverse_trig_accurate(wide_sqrt_one_minus_square(ax, s.hi), to_wide(ax), static_cast<int>(m), minus)
+                  : inverse_trig_accurate(to_wide(ax), wide_sqrt_one_minus_square(ax, s.hi), 1, minus);
 }
 
 /// atan(v) for v = v.hi + v.lo in [0, 1], in double-double throughout, relative error below
@@ -299,7 +422,10 @@ inline constexpr std::array<float_correction, 2> atan_float_corrections{{
 
 /// atan x in radians, in [-pi/2, pi/2]. float: correctly rounded (evaluated in double, rounded
 /// once, the inputs where that rounds the wrong way corrected: float_rounding.hpp; every float
-/// input checked); double and long double: error <= 1 ulp (measured: docs/math.md).
+/// input checked); double: correctly rounded (a fast path with a proved error bound and Ziv's rounding test, an
+/// accurate path in 192-bit integer arithmetic when the test fails; GCC's constant folding of the
+/// builtin in constant expressions, the same bits); long double: error <= 1 ulp (measured:
+/// docs/math.md).
 /// atan(±0) = ±0, atan(±inf) = ±pi/2 (rounded), atan(NaN) = NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T atan(T x) noexcept {
@@ -317,7 +443,9 @@ template <ieee_floating T>
 }
 
 /// The angle of the point (x, y) in radians, in [-pi, pi] (C's atan2: y first). float: correctly
-/// rounded (detail::atan2_float); double and long double: error <= 1 ulp (measured:
+/// rounded (detail::atan2_float); double: correctly rounded (a fast path with a proved error bound and Ziv's rounding test, an
+/// accurate path in 192-bit integer arithmetic when the test fails; GCC's constant folding of the
+/// builtin in constant expressions, the same bits); long double: error <= 1 ulp (measured:
 /// docs/math.md). Annex F special values: atan2(±0, +0) = ±0, atan2(±0, -0) = ±pi,
 /// atan2(±0, x<0) = ±pi, atan2(y>0, ±0) = pi/2, atan2(±inf, +inf) = ±pi/4,
 /// atan2(±inf, -inf) = ±3pi/4, atan2(±y, +inf) = ±0, atan2(±y, -inf) = ±pi, NaN gives NaN.
@@ -334,8 +462,8 @@ template <ieee_floating T>
 }
 
 /// asin x in radians, in [-pi/2, pi/2], for x in [-1, 1] (NaN outside, and for NaN). Computed as
-/// atan(x / sqrt(1 - x^2)) with 1 - x^2 exact. float: correctly rounded (as atan); double and
-/// long double: error <= 1 ulp (measured: docs/math.md).
+/// atan(x / sqrt(1 - x^2)) with 1 - x^2 exact. float: correctly rounded (as atan); double:
+/// correctly rounded (as atan); long double: error <= 1 ulp (measured: docs/math.md).
 template <ieee_floating T>
 [[nodiscard]] constexpr T asin(T x) noexcept {
     // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
@@ -352,8 +480,8 @@ template <ieee_floating T>
 }
 
 /// acos x in radians, in [0, pi], for x in [-1, 1] (NaN outside, and for NaN); acos(1) = +0.
-/// Computed as atan(sqrt(1 - x^2) / x) with 1 - x^2 exact. float: correctly rounded (as atan);
-/// double and long double: error <= 1 ulp (measured: docs/math.md).
+/// Computed as atan(sqrt(1 - x^2) / x) with 1 - x^2 exact. float and double: correctly rounded
+/// (as atan); long double: error <= 1 ulp (measured: docs/math.md).
 template <ieee_floating T>
 [[nodiscard]] constexpr T acos(T x) noexcept {
     // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
