@@ -11,7 +11,7 @@
 //   math_accuracy --exhaustive-float sin_int|cos_int|tan_int|atan_int|asin_int|acos_int <part> <parts>: the integer float
 //                                           functions (targets without a double FPU) vs the double path
 //   math_accuracy --exhaustive-float deg_int|turn_int <part> <parts>   the same in degrees, turns
-//   math_accuracy --atan2-dd-error <n>      the float atan2's double-double paths against MPFR
+//   math_accuracy --atan2-float-error <n>   the float atan2's fast and accurate paths against MPFR
 //   math_accuracy --trig-fast-error <n>     double sin/cos/tan: the fast path's and the accurate
 //                                           path's errors against MPFR, and the fallback rate
 //   math_accuracy --atan-fast-error <n>     the same for double atan, atan2, asin and acos
@@ -446,19 +446,18 @@ double relative_error(cxform::detail::dd<double> a, mpfr_t exact, mpfr_t t) {
     return std::fabs(mpfr_get_d(t, MPFR_RNDN));
 }
 
-// The float atan2's two double-double paths (math/inverse_trig.hpp, atan2_float) against MPFR at
-// 400 bits on n random float pairs of each kind (all encodings; quotients near 1; tiny and huge
-// quotients; x < 0): the largest relative error of the fast path (atan_ratio, pi_minus), which
-// must stay well below atan2_float_fast_bound, and of the accurate path (atan2_accurate, about
-// 2^-100), and how often the accurate path runs.
-int atan2_dd_error(long n) {
+// The float atan2's two paths (math/inverse_trig.hpp, atan2_float) against MPFR at 400 bits on
+// n random float pairs of each kind (all encodings; quotients near 1; tiny and huge quotients;
+// x < 0): the largest relative error of the fast path (atan_table_kernel in its octant), which
+// must stay below half of atan_fast_bound, and of the accurate path (inverse_trig_wide, within
+// 2^-182), and how often the accurate path runs.
+int atan2_float_error(long n) {
     using namespace cxform::detail;
     std::mt19937_64 g(2024);
     double worst_fast = 0, worst_accurate = 0;
     long runs = 0, fallbacks = 0;
     mpfr_t e, t, h;
     mpfr_inits2(400, e, t, h, static_cast<mpfr_ptr>(nullptr));
-    auto rel = [&](dd<double> a) { return relative_error(a, e, t); };
     for (int kind = 0; kind < 4; ++kind)
         for (long i = 0; i < n; ++i) {
             float y = std::bit_cast<float>(static_cast<std::uint32_t>(g()) & 0x7fffffffu);
@@ -468,34 +467,31 @@ int atan2_dd_error(long n) {
             if (kind == 3) x = -std::fabs(x);
             if (!(y > 0 && std::isfinite(y) && std::isfinite(x) && x != 0)) continue;
             const double ay = y, ax = std::fabs(double(x));
+            if (!(x < 0) && exponent_of(ax) - exponent_of(ay) >= 27) continue;  // the tiny-quotient branch
             const int ex = exponent_of(ax);
             const double ys = scale_by_pow2(ay, -ex), xs = scale_by_pow2(ax, -ex);
             mpfr_set_d(t, ys, MPFR_RNDN);
             mpfr_set_d(h, x < 0 ? -xs : xs, MPFR_RNDN);
             mpfr_atan2(e, t, h, MPFR_RNDN);
-            dd<double> a = atan_ratio(dd<double>{ys, 0.0}, dd<double>{xs, 0.0});
-            if (x < 0) a = pi_minus(a);
-            worst_fast = std::max(worst_fast, rel(a));
-            worst_accurate = std::max(worst_accurate, rel(atan2_accurate(ys, xs, x < 0)));
+            const bool steep = ys > xs, minus = steep != (x < 0);
+            const double num = steep ? xs : ys, den = steep ? ys : xs, m = steep ? 1.0 : x < 0 ? 2.0 : 0.0;
+            const dd<double> a = octant_angle(atan_table_kernel({num, 0.0}, {den, 0.0}), m, minus);
+            worst_fast = std::max(worst_fast, relative_error(a, e, t));
+            cxform_mpfr::set_wide(t, inverse_trig_wide(to_wide(num), to_wide(den), static_cast<int>(m), minus));
+            mpfr_sub(t, t, e, MPFR_RNDN);
+            mpfr_div(t, t, e, MPFR_RNDN);
+            worst_accurate = std::max(worst_accurate, std::fabs(mpfr_get_d(t, MPFR_RNDN)));
             const float_split sp = split_at_midpoint(a.hi, a.lo);
-            fallbacks += !(std::fabs(sp.dist) > a.hi * atan2_float_fast_bound);
+            fallbacks += !(std::fabs(sp.dist) > a.hi * atan_fast_bound);
             ++runs;
         }
     mpfr_clears(e, t, h, static_cast<mpfr_ptr>(nullptr));
     std::printf("float atan2, %ld random pairs: fast path max relative error 2^%.2f (bound 2^%.0f), "
                 "accurate path 2^%.2f; accurate path taken %ld times\n", runs, std::log2(worst_fast),
-                std::log2(atan2_float_fast_bound), std::log2(worst_accurate), fallbacks);
-    return worst_fast < atan2_float_fast_bound / 2 && worst_accurate < 0x1p-100 ? 0 : 1;
+                std::log2(atan_fast_bound), std::log2(worst_accurate), fallbacks);
+    return worst_fast < atan_fast_bound / 2 && worst_accurate < 0x1p-182 ? 0 : 1;
 }
 
-// The double sin/cos/tan fast path (math/trig.hpp: reduction + sin_cos_table_kernel) and accurate
-// path (math/detail/trig_accurate.hpp) against MPFR at 600 bits, on n inputs of each kind
-// (|x| <= pi/4; [0, 2pi); uniform over the encodings below 2^20 pi/2 (Cody-Waite); near multiples
-// of pi/2 (cancellation); uniform over all encodings): the largest relative error of the fast
-// path, which must stay below half its rounding-test bound (sin_cos_fast_bound, tan_fast_bound:
-// their proofs leave that much room),
-// of the 192-bit accurate path (below 2^-182), and how often the test sends a call to the
-// accurate path.
 // Double atan, atan2, asin, acos (math/detail/atan_kernel.hpp): atan_table_kernel's error, and
 // the octant's (octant_angle), against MPFR at 600 bits on n inputs of each kind: atan of [0, 1]
 // (n / 1) and of (1, 2^56] (1 / x); atan2's n / d over all octants with ratios log-uniform in
@@ -752,7 +748,7 @@ int double_cr_unit(const char* unit, long n) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc == 3 && std::strcmp(argv[1], "--atan2-dd-error") == 0) return atan2_dd_error(std::atol(argv[2]));
+    if (argc == 3 && std::strcmp(argv[1], "--atan2-float-error") == 0) return atan2_float_error(std::atol(argv[2]));
     if (argc == 3 && std::strcmp(argv[1], "--atan-fast-error") == 0) return atan_fast_error(std::atol(argv[2]));
     if (argc == 3 && std::strcmp(argv[1], "--trig-fast-error") == 0) return trig_fast_error(std::atol(argv[2]));
     if (argc == 4 && std::strcmp(argv[1], "--double-cr-unit") == 0 &&

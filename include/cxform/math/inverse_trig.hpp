@@ -287,50 +287,6 @@ constexpr double acos_impl(double x) noexcept {
                   : inverse_trig_accurate(to_wide(ax), wide_sqrt_one_minus_square(ax, s.hi), 1, minus);
 }
 
-/// atan(v) for v = v.hi + v.lo in [0, 1], in double-double throughout, relative error below
-/// 2^-100: the accurate path of the float atan2. As atan_core (atan v = atan(k/8) + atan t,
-/// |t| <= 1/16, the table's atan(k/8) to 2^-106), with t = (v - c)/(1 + v c) and the series
-/// t (1 - t^2/3 + ... + t^24/25) in double-double: truncation t^27/27 < 2^-108 t; each of the
-/// ~30 double-double operations adds about 2^-104.
-constexpr dd<double> atan_accurate(dd<double> v) noexcept {
-    using C = trig_constants<double>;
-    const int k = static_cast<int>(v.hi * 8.0 + 0.5);
-    dd<double> t = v;
-    if (k != 0) {
-        const double c = k * 0.125;
-        const dd<double> num = fast_two_sum(v.hi - c, v.lo);  // v.hi - c exact (Sterbenz)
-        const dd<double> vc = two_prod(v.hi, c);
-        const dd<double> den =
-            dd_add(dd<double>{1.0, 0.0}, dd<double>{vc.hi, vc.lo + CXFORM_MUL(v.lo, c)});
-        t = dd_div(num, den);
-    }
-    const dd<double> z = dd_mul(t, t);
-    dd<double> p = dd_div(dd<double>{1.0, 0.0}, dd<double>{25.0, 0.0});
-    for (int i = 11; i >= 0; --i)
-        p = dd_add(dd_div(dd<double>{1.0, 0.0}, dd<double>{2.0 * i + 1.0, 0.0}), -dd_mul(z, p));
-    return dd_add(dd<double>{C::atan_hi[k], C::atan_lo[k]}, dd_mul(t, p));
-}
-
-/// atan2 of a point with n = |y| > 0 and d = |x| > 0 (doubles; x < 0 if xneg), to 2^-100
-/// relative: atan(n/d), pi/2 - atan(d/n) above the diagonal, pi minus that for x < 0.
-constexpr dd<double> atan2_accurate(double n, double d, bool xneg) noexcept {
-    using C = trig_constants<double>;
-    dd<double> a = n <= d ? atan_accurate(dd_div(dd<double>{n, 0.0}, dd<double>{d, 0.0}))
-                          : dd_add(dd<double>{C::pio2_hi, C::pio2_lo},
-                                   -atan_accurate(dd_div(dd<double>{d, 0.0}, dd<double>{n, 0.0})));
-    if (xneg) a = dd_add(dd<double>{C::pi_hi, C::pi_lo}, -a);
-    return a;
-}
-
-/// The relative error bound of atan_ratio and pi_minus for double (the fast path of the float
-/// atan2). The odd part p = t z P(z) (|t| <= 1/16, z = t^2) is at most 2^-9.58 of the result and
-/// carries at most 6 roundings of 2^-53 (coefficients, Horner steps, the product with t z):
-/// 2^-60.0 of the result; the tail sum's rounding adds 2^-62.6, the truncation 2^-68, the
-/// double-double quotient and constants 2^-103; above the diagonal and for x < 0 the result is
-/// larger than the atan term, so relatively smaller. Sum: below 2^-59.7. Measured: 2^-60.5
-/// (math_accuracy --atan2-dd-error, docs/math.md). The bound used is 2^-58.
-inline constexpr double atan2_float_fast_bound = 0x1p-58;
-
 /// atan2 for float, correctly rounded. Special values (zeros, infinities, NaN) as atan2_impl,
 /// whose values are exact or a constant rounded to double, then to float: those are correctly
 /// rounded (static_tests/math_special.cpp). Otherwise, with q = |y/x|:
@@ -339,12 +295,14 @@ inline constexpr double atan2_float_fast_bound = 0x1p-58;
 ///   or at least q 2^-48 from every one (normal and subnormal results alike: the numerator of
 ///   q - m is a nonzero integer times a power of two no smaller than q 2^-48 over the
 ///   denominator). So atan q rounds as q does (q in double-double), ties toward zero.
-/// - else the double-double atan2 (error < atan2_float_fast_bound) decides unless it lies within
-///   that bound of a midpoint (about 2^-33 of the inputs), where atan2_accurate (2^-100)
-///   decides. CORE-MATH's search (every 25-bit result >= 2^-7: the continued fractions of its
-///   tangent) finds no input nearer to a midpoint than 2^-77 relative (52 identical bits after
-///   the round bit), so 2^-100 decides all of them; below 2^-7 (2^-26 <= q < 2^-7) no input is
-///   known to come within 2^-100, none was found, and no proof covers it (docs/math.md).
+/// - else double's fast path (atan_table_kernel in its octant, within 2^-69.1: atan_fast_bound)
+///   decides unless it lies within that bound of a float midpoint (about 2^-43 of the inputs),
+///   where double's accurate path in 192 bits (inverse_trig_wide, 2^-182) decides, rounded to
+///   float once. CORE-MATH's search (every 25-bit result >= 2^-7: the continued fractions of
+///   its tangent) finds no input nearer to a midpoint than 2^-77 relative (52 identical bits
+///   after the round bit), so that decides all of them; below 2^-7 (2^-26 <= q < 2^-7) no
+///   search or proof covers it: that none of the 2^64 inputs comes within 2^-182 of a float
+///   midpoint is the probabilistic estimate the double functions rest on (docs/math.md).
 constexpr float atan2_float(float yf, float xf) noexcept {
     constexpr double inf = std::numeric_limits<double>::infinity();
     const double y = static_cast<double>(yf), x = static_cast<double>(xf);
@@ -361,15 +319,15 @@ constexpr float atan2_float(float yf, float xf) noexcept {
         const float toward_zero = s.nearer < s.farther ? s.nearer : s.farther;
         r = s.dist > 0.0 ? s.nearer : s.dist < 0.0 ? s.farther : toward_zero;
     } else {
-        dd<double> a = atan_ratio(dd<double>{ys, 0.0}, dd<double>{xs, 0.0});
-        if (xneg) a = pi_minus(a);
-        float_split s = split_at_midpoint(a.hi, a.lo);
-        const double bound = a.hi * atan2_float_fast_bound;
-        if (!(s.dist > bound || s.dist < -bound)) {
-            const dd<double> b = atan2_accurate(ys, xs, xneg);
-            s = split_at_midpoint(b.hi, b.lo);
-        }
-        r = s.dist >= 0.0 ? s.nearer : s.farther;
+        // The octant as in atan2_impl: m pi/2 -+ atan(n / d), n <= d, both in [2^-277, 2^278].
+        const bool steep = ys > xs, minus = steep != xneg;
+        const double n = steep ? xs : ys, d = steep ? ys : xs, m = steep ? 1.0 : xneg ? 2.0 : 0.0;
+        const dd<double> a = octant_angle(atan_table_kernel({n, 0.0}, {d, 0.0}), m, minus);
+        const float_split s = split_at_midpoint(a.hi, a.lo);
+        const double bound = a.hi * atan_fast_bound;
+        r = s.dist > bound    ? s.nearer
+          : s.dist < -bound ? s.farther
+                            : to_nearest<float>(inverse_trig_wide(to_wide(n), to_wide(d), static_cast<int>(m), minus));
     }
     return yneg ? -r : r;
 }

@@ -61,20 +61,26 @@ inline constexpr wide_float wide_pio2{{(std::uint64_t(pio2_bits192[0]) << 32) | 
     return sum + atan_c;
 }
 
-/// m pi/2 + atan(n / d) (or m pi/2 - atan(n / d), when `minus`), m = 0, 1, 2, 0 <= n <= d,
-/// correctly rounded: wide_atan and wide_pio2, rounded once. That is the correctly rounded value
-/// unless the angle lies within 2^-182 relative of a rounding boundary; the hardest published
-/// inputs (../shared/data/worst-cases) are about 2^-120 from one, and that none is closer than
-/// 2^-182 is the usual probabilistic estimate, not a proof (docs/math.md).
+/// m pi/2 + atan(n / d) (or m pi/2 - atan(n / d), when `minus`), m = 0, 1, 2, 0 <= n <= d, in
+/// wide_float: wide_atan and wide_pio2, within 2^-182 relative.
+[[nodiscard]] constexpr wide_float inverse_trig_wide(const wide_float& n, const wide_float& d, int m,
+                                                     bool minus) noexcept {
+    const wide_float a = wide_atan(n, d);
+    if (m == 0) return minus ? -a : a;
+    wide_float base = wide_pio2;
+    if (m == 2) ++base.e;
+    return base + (minus ? -a : a);
+}
+
+/// inverse_trig_wide correctly rounded to double: rounded once. That is the correctly rounded
+/// value unless the angle lies within 2^-182 relative of a rounding boundary; the hardest
+/// published inputs (../shared/data/worst-cases) are about 2^-120 from one, and that none is
+/// closer than 2^-182 is the usual probabilistic estimate, not a proof (docs/math.md).
 [[nodiscard, gnu::noinline, gnu::cold]] constexpr double inverse_trig_accurate(const wide_float& n,
                                                                              const wide_float& d,
                                                                              int m,
                                                                              bool minus) noexcept {
-    const wide_float a = wide_atan(n, d);
-    if (m == 0) return to_nearest<double>(minus ? -a : a);
-    wide_float base = wide_pio2;
-    if (m == 2) ++base.e;
-    return to_nearest<double>(base + (minus ? -a : a));
+    return to_nearest<double>(inverse_trig_wide(n, d, m, minus));
 }
 
 /// sqrt(1 - x^2) for 0 <= x < 1 in wide_float (1 - x^2 exact but below 2^-191; wide_sqrt from
