@@ -184,7 +184,7 @@ void wide_float_checks() {
         bad += !within(x + y, e, -191, side);
         mpfr_mul(e, a, b, MPFR_RNDN);
         bad += !within(x * y, e, -191, e);
-        const auto d = static_cast<std::uint32_t>(g() % 0xffffffffu + 1);
+        const auto d = static_cast<std::uint32_t>(g() % 0xffffu + 1);  // operator/ takes n < 2^16
         mpfr_div_ui(e, a, d, MPFR_RNDN);
         bad += !within(x / d, e, -191, e);
         mpfr_div(e, a, b, MPFR_RNDN);

@@ -35,18 +35,22 @@ inline constexpr wide_float wide_pio2{{(std::uint64_t(pio2_bits192[0]) << 32) | 
     return w * y;
 }
 
-/// atan(n / d) for 0 <= n <= d (1 + 2^-50), d > 0: with c = k/8 nearest n/d (|n/d - c| <= 1/16
-/// (1 + 2^-40)) and atan c from atan_eighths_bits192 (2^-191), t = (n - c d) / (d + c n) (|t| <=
-/// 1/16; the products and the quotient within 2^-185 of the result) and atan t by its Taylor
-/// series, summed until a term falls below 2^-200 of the sum (at most 26 terms; each term's
-/// truncations 2^-190): within 2^-183 relative (atan c + atan t never cancels: t >= -1/16 and
-/// atan c >= 0.124).
+/// atan(n / d) for 0 <= n <= d (1 + 2^-50), d > 0: with c = k/8 near n/d (from the top 16
+/// bits of each, 32-bit integer arithmetic: |n/d - c| <= 1/16 (1 + 2^-12)) and atan c from
+/// atan_eighths_bits192 (2^-191), t = (n - c d) / (d + c n) (|t| <= 1/16 (1 + 2^-12); the
+/// products and the quotient within 2^-185 of the result) and atan t by its Taylor series,
+/// summed until a term falls below 2^-200 of the sum (at most 26 terms; each term's truncations
+/// 2^-190): within 2^-183 relative (atan c + atan t never cancels: t > -1/15 and atan c >=
+/// 0.124). Integers only.
 [[nodiscard]] constexpr wide_float wide_atan(const wide_float& n, const wide_float& d) noexcept {
     if (is_zero(n)) return n;
-    const int k = static_cast<int>(to_nearest<double>(n) / to_nearest<double>(d) * 8.0 + 0.5);
-    const wide_float c = to_wide(k * 0.125);
+    // 8 n/d = 8 (a/b) 2^-sh, a and b the top 16 bits (sh >= -1: n <= d (1 + 2^-50)).
+    const int sh = d.e - n.e;
+    const std::uint32_t a = static_cast<std::uint32_t>(n.m[0] >> 48), b = static_cast<std::uint32_t>(d.m[0] >> 48);
+    const int k = sh > 4 ? 0 : static_cast<int>((((a << 4) >> (sh + 1)) + (b >> 1)) / b);
+    const wide_float c = make_wide(static_cast<std::uint64_t>(k), 0, 0, 0, 60, false);  // k/8
     const wide_float t = k == 0 ? n / d : (n - c * d) / (d + c * n),
-                     atan_c = k == 0 ? wide_float{}
+                     atan_c = k == 0 ? c  // 0
                                      : wide_float{{atan_eighths_bits192[k - 1][0], atan_eighths_bits192[k - 1][1],
                                                    atan_eighths_bits192[k - 1][2]},
                                                   atan_eighths_exponent[k - 1], false},

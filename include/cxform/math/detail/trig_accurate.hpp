@@ -27,7 +27,7 @@ struct wide_reduced {
     const int_decomposition d = decompose(ax);
     const std::uint64_t m[2] = {d.m & 0xffffffffu, d.m >> 32};
     const pi_fraction<6> f = pi_fraction_of<10>(m, d.e, pio2_bits192);
-    if (f.zero) return {{{0, 0, 0}, 0, false}, f.q};
+    if (f.zero) return {wide_zero, f.q};
     // |r| = P 2^(-383 - lz); its top 256 bits P[11..4] are P 2^-128.
     const auto limb = [&f](int i) { return (std::uint64_t(f.P[i]) << 32) | f.P[i - 1]; };
     return {make_wide(limb(11), limb(9), limb(7), limb(5), -f.lz, f.neg), f.q};
