@@ -9,7 +9,8 @@
 #            --toolchain cmake/toolchains/arm-none-eabi.cmake -DCXFORM_ARM_CPU=cortex-m4
 #      cmake --build build-m4
 #    It builds the object library cxform_firmware (the three objects, listed in objects.txt) and
-#    cxform_firmware.elf (linked without any C library: proof that nothing else is needed).
+#    cxform_firmware.elf (linked without any C library: proof that nothing else is needed but
+#    libgcc and, on the Cortex-M0, the memcpy and memset of firmware_support.cpp).
 if(NOT PROJECT_NAME)
     cmake_minimum_required(VERSION 3.23)
     project(cxform_firmware LANGUAGES CXX)
@@ -38,12 +39,14 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND CMAKE_SYSTEM_PROCESSOR STREQUAL "arm
     file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/objects.txt"
         CONTENT "$<JOIN:$<TARGET_OBJECTS:cxform_firmware>,\n>\n")
     # An image with no start-up files and no C library (-nostdlib from the toolchain file); libgcc
-    # only for what the compiler itself may call. The entry point is the run-time function.
-    add_executable(cxform_firmware.elf $<TARGET_OBJECTS:cxform_firmware>)
+    # and firmware_support.cpp (memcpy, memset) only for what the compiler itself may call. The
+    # entry point is the run-time function.
+    add_executable(cxform_firmware.elf $<TARGET_OBJECTS:cxform_firmware> firmware_support.cpp)
+    target_compile_options(cxform_firmware.elf PRIVATE -Os -ffunction-sections)
     # Keep every table and function (the entry alone would let --gc-sections drop the rest).
     set(keep "")
     foreach(sym fw_sine_f32 fw_sine_q15 fw_imu_mount_f32 fw_imu_mount_q15 fw_imu_mount_q31
-                fw_calibration_f32 fw_calibration_q16_16 fw_sine_lookup fw_rotate_runtime)
+                fw_calibration_f32 fw_calibration_q16_16 fw_sine_lookup fw_rotate_runtime fw_heading_runtime)
         list(APPEND keep "-Wl,--undefined=${sym}")
     endforeach()
     target_link_options(cxform_firmware.elf PRIVATE -Wl,-e,fw_imu_to_body_q15 -Wl,--gc-sections

@@ -81,4 +81,6 @@ void fw_imu_to_body_q15(const std::int16_t in[3], std::int16_t out[3]);
 float fw_sine_lookup(std::uint32_t phase);
 /// Run-time trigonometry (firmware_trig.cpp): the point `in` rotated by `angle` radians.
 void fw_rotate_runtime(float angle, const float in[2], float out[2]);
+/// Run-time trigonometry (firmware_trig.cpp): the heading of (x, y) in radians.
+float fw_heading_runtime(float y, float x);
 }

@@ -102,17 +102,19 @@ foreach(line IN LISTS runtime_undefined)
         fail("run-time object references ${CMAKE_MATCH_1} (expected only the fw_ tables)")
     endif()
 endforeach()
-# Run-time float trigonometry (cxform::sincos(float)) uses no double arithmetic on either core:
-# no __aeabi_d* soft-double helper and no C library function. On the Cortex-M4 (hard single-
-# precision float) nothing at all is undefined; the Cortex-M0 (no FPU) may call libgcc's
-# single-precision and 64-bit integer (multiply, shift) helpers.
+# Run-time float trigonometry (cxform::sincos(float), cxform::atan2(float, float)) uses no double
+# arithmetic on either core: no __aeabi_d* soft-double helper and no C library function. On the
+# Cortex-M4 (hard single-precision float) nothing at all is undefined; the Cortex-M0 (no FPU, no
+# divide instruction, Thumb-1) may call libgcc's single-precision, 64-bit integer (multiply,
+# shift, count leading zeros) and 32-bit division helpers, and the memcpy and memset GCC expects
+# of any freestanding environment (block copies of atan2's 32-byte accurate-path values).
 run("${nm}" -u "${trig_obj}")
 string(REPLACE "\n" ";" trig_undefined "${out}")
 foreach(line IN LISTS trig_undefined)
     if(line MATCHES "U +(.+)$")
         set(sym "${CMAKE_MATCH_1}")
-        if(CPU STREQUAL "cortex-m4" OR NOT sym MATCHES "^__aeabi_(f[a-z0-9]+|i2f|ui2f|l2f|ul2f|lmul|llsl|llsr|lasr)$")
-            fail("run-time trigonometry object references ${sym} (float sincos must need no double helper)")
+        if(CPU STREQUAL "cortex-m4" OR NOT sym MATCHES "^(__aeabi_(f[a-z0-9]+|i2f|ui2f|l2f|ul2f|lmul|llsl|llsr|lasr|uidiv|uidivmod|idiv|idivmod)|__clzdi2|memcpy|memset)$")
+            fail("run-time trigonometry object references ${sym} (float sincos and atan2 must need no double helper)")
         endif()
     endif()
 endforeach()

@@ -1,5 +1,5 @@
-// float sin, cos, tan and sincos (of radians and of angles in degrees and turns), atan, asin and
-// acos with the integer path forced (CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS:
+// float sin, cos, tan and sincos (of radians and of angles in degrees and turns), atan, asin,
+// acos and atan2 with the integer path forced (CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS:
 // the run-time path of targets without a double FPU), on inputs the compiler cannot fold:
 //  - against a compile-time table of the same calls (constant evaluation takes the double path):
 //    same bits;
@@ -7,8 +7,12 @@
 //    cxform::sin does where a double FPU exists), on 400 000 random encodings and near multiples of pi/2:
 //    same bits. Both paths are correctly rounded (bench/math checks every input), so they must
 //    agree everywhere;
-//  - the 32-bit cores' bitwise division against the 128-bit one on 10^6 random pairs.
+//  - atan2 also on the binary32 hard cases (the file given as argument: its accurate path);
+//  - the 32-bit cores' bitwise division against the 128-bit one on 10^6 random pairs, and
+//    wide_float's division by a small integer in 16-bit digits (32-bit cores) against 32-bit ones.
 #define CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS 1
+// wide_float as on 32-bit cores (16-bit digits), here too.
+#define CXFORM_DETAIL_WIDE_DIGIT_BITS 16
 #include <cxform/angle.hpp>
 #include <cxform/math.hpp>
 
@@ -17,6 +21,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
 
 #include "runtime_input.hpp"
 
@@ -36,7 +43,7 @@ constexpr float ct_input(std::size_t i) {
     return (i & 1) ? -x : x;
 }
 struct sc {
-    float s, c, t, ss, sc_c, sd, cd, td, st, ct_, tt, at, as, ac;
+    float s, c, t, ss, sc_c, sd, cd, td, st, ct_, tt, at, as, ac, a2;
 };
 constexpr auto ct = [] {
     std::array<sc, n_ct> t{};
@@ -47,7 +54,7 @@ constexpr auto ct = [] {
         const float y = x / 256;  // often in [-1, 1]
         t[i] = {cxform::sin(x), cxform::cos(x), cxform::tan(x), p.sin, p.cos, cxform::sin(d), cxform::cos(d),
                 cxform::tan(d), cxform::sin(u), cxform::cos(u), cxform::tan(u), cxform::atan(x), cxform::asin(y),
-                cxform::acos(y)};
+                cxform::acos(y), cxform::atan2(x, ct_input(i + 7))};
     }
     return t;
 }();
@@ -83,7 +90,7 @@ unit3 unit_double_path(float v, cxform::angle_unit u) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
     long bad = 0;
     for (std::size_t i = 0; i < n_ct; ++i) {
         const float x = opaque(ct_input(i));
@@ -96,7 +103,8 @@ int main() {
         const float y = x / 256;
         if (!same(cxform::sin(d), ct[i].sd) || !same(cxform::cos(d), ct[i].cd) || !same(cxform::tan(d), ct[i].td) ||
             !same(cxform::sin(u), ct[i].st) || !same(cxform::cos(u), ct[i].ct_) || !same(cxform::tan(u), ct[i].tt) ||
-            !same(cxform::atan(x), ct[i].at) || !same(cxform::asin(y), ct[i].as) || !same(cxform::acos(y), ct[i].ac)) {
+            !same(cxform::atan(x), ct[i].at) || !same(cxform::asin(y), ct[i].as) || !same(cxform::acos(y), ct[i].ac) ||
+            !same(cxform::atan2(x, opaque(ct_input(i + 7))), ct[i].a2)) {
             if (bad++ < 10) std::printf("FAIL x = %a: run time differs from compile time\n", double(x));
         }
     }
@@ -123,6 +131,13 @@ int main() {
             !same(cxform::acos(y), acos_double_path(y))) {
             if (bad++ < 10) std::printf("FAIL atan(%a) / asin, acos(%a): integer path differs\n", double(x), double(y));
         }
+        // atan2 against the double path: random encodings, near-diagonal and far-apart pairs.
+        float x2 = std::bit_cast<float>(static_cast<std::uint32_t>(next()));
+        if (i % 3 == 1) x2 = x * std::ldexp(1.0f + static_cast<float>(next() % 4096) / 4096, static_cast<int>(next() % 5) - 2);
+        if (i % 3 == 2) x2 = std::ldexp(x, static_cast<int>(next() % 80) - 40);
+        x2 = opaque(x2);
+        if (!same(cxform::atan2(x, x2), cxform::detail::atan2_float(x, x2)) && bad++ < 10)
+            std::printf("FAIL atan2(%a, %a): integer path differs from the double path\n", double(x), double(x2));
         for (const auto unit : {cxform::angle_unit::degrees, cxform::angle_unit::turns}) {
             const cxform::angle<float> a{unit == cxform::angle_unit::degrees ? x : x / 1024, unit};
             const unit3 want = unit_double_path(a.value, unit);
@@ -143,9 +158,41 @@ int main() {
                         static_cast<unsigned long long>(pb));
     }
     bad += div_bad;
-    std::printf("float sin/cos/tan/sincos (radians, degrees, turns), atan/asin/acos, integer path: "
-                "%zu compile-time values, "
-                "%ld run-time inputs; %ld differ\n", n_ct, n,
-                bad);
+    // wide_float's division by a small integer: 16-bit digits (32-bit cores) and 32-bit ones give
+    // the same exact quotient.
+    for (int i = 0; i < 200000; ++i) {
+        const cxform::detail::wide_float a{{next() | (std::uint64_t(1) << 63), next(), next()}, static_cast<int>(next() % 64) - 32, (next() & 1) != 0};
+        const std::uint32_t d = static_cast<std::uint32_t>(next() % 65535 + 1);
+        const auto q16 = cxform::detail::divide_by_small<16>(a, d), q32 = cxform::detail::divide_by_small<32>(a, d);
+        if ((q16.m[0] != q32.m[0] || q16.m[1] != q32.m[1] || q16.m[2] != q32.m[2] || q16.e != q32.e ||
+             q16.neg != q32.neg) && bad++ < 10)
+            std::printf("FAIL wide_float / %u: 16-bit and 32-bit digits differ\n", d);
+    }
+    // atan2's binary32 hard cases (tests/math_mpfr/hard_cases/atan2f.txt), all sign and swap
+    // variants: many reach the 192-bit path.
+    long hard = 0;
+    if (argc > 1) {
+        std::ifstream in(argv[1]);
+        if (!in) {
+            std::printf("FAIL cannot read %s\n", argv[1]);
+            ++bad;
+        }
+        std::string line;
+        while (std::getline(in, line)) {
+            if (line.empty() || line[0] == '#') continue;
+            char* end = nullptr;
+            const float y0 = std::strtof(line.c_str(), &end), x0 = std::strtof(*end == ',' ? end + 1 : end, nullptr);
+            for (int v = 0; v < 8; ++v) {
+                const float yy = opaque((v & 1 ? -1.0f : 1.0f) * (v & 4 ? x0 : y0)),
+                            xx = opaque((v & 2 ? -1.0f : 1.0f) * (v & 4 ? y0 : x0));
+                ++hard;
+                if (!same(cxform::atan2(yy, xx), cxform::detail::atan2_float(yy, xx)) && bad++ < 10)
+                    std::printf("FAIL hard atan2(%a, %a): integer path differs\n", double(yy), double(xx));
+            }
+        }
+    }
+    std::printf("float sin/cos/tan/sincos (radians, degrees, turns), atan/asin/acos/atan2, integer path: "
+                "%zu compile-time values, %ld run-time inputs, %ld atan2 hard-case results; %ld differ\n", n_ct, n,
+                hard, bad);
     return bad == 0 ? 0 : 1;
 }

@@ -401,7 +401,8 @@ template <ieee_floating T>
 }
 
 /// The angle of the point (x, y) in radians, in [-pi, pi] (C's atan2: y first). float: correctly
-/// rounded (detail::atan2_float); double: correctly rounded (a fast path with a proved error bound and Ziv's rounding test, an
+/// rounded (detail::atan2_float; at run time on targets without a double FPU, in integers with
+/// the same bits: float_trig_int.hpp); double: correctly rounded (a fast path with a proved error bound and Ziv's rounding test, an
 /// accurate path in 192-bit integer arithmetic when the test fails; GCC's constant folding of the
 /// builtin in constant expressions, the same bits); long double: error <= 1 ulp (measured:
 /// docs/math.md). Annex F special values: atan2(±0, +0) = ±0, atan2(±0, -0) = ±pi,
@@ -412,9 +413,12 @@ template <ieee_floating T>
     // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
     if constexpr (std::is_same_v<T, detail::eval_t<T>>)
         return detail::atan2_impl(y, x);
-    else if constexpr (std::is_same_v<T, float>)
+    else if constexpr (std::is_same_v<T, float>) {
+#if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
+        if (!__builtin_is_constant_evaluated()) return detail::atan2_float_int(y, x);
+#endif
         return detail::atan2_float(y, x);
-    else
+    } else
         return static_cast<T>(
             detail::atan2_impl(static_cast<detail::eval_t<T>>(y), static_cast<detail::eval_t<T>>(x)));
 }

@@ -12,10 +12,12 @@
 
 #include "constants.hpp"
 #include "fp.hpp"
+#include "inverse_trig_accurate.hpp"
+#include "wide_float.hpp"
 
 namespace cxform::detail {
 
-/// Run-time float sin, cos, tan (also of angles in degrees and turns), atan, asin and acos use
+/// Run-time float sin, cos, tan (also of angles in degrees and turns), atan, asin, acos and atan2 use
 /// this path on targets without hardware double arithmetic (Arm without a double-precision FPU,
 /// RISC-V without the D extension); 0 elsewhere. Define it to 1 to use the path anywhere
 /// (tests/math_float_int checks it against the double path on the host); targets this test does
@@ -601,6 +603,78 @@ constexpr float acos_float_int(float x) noexcept {
     int lz = 0;
     while (!((r << lz) >> 63)) ++lz;
     return settle(11, x, round_fixed(fixed_real{r << lz, 62 + lz}, false));
+}
+
+/// A finite nonzero float's magnitude as mantissa and exponent, subnormals normalized:
+/// |x| = m 2^(e - 23), m in [2^23, 2^24).
+struct float_parts {
+    std::uint32_t m;
+    int e;
+};
+constexpr float_parts parts_of(std::uint32_t a) noexcept {
+    std::uint32_t m = a & 0x7fffffu;
+    int e = static_cast<int>(a >> 23) - 127;
+    if (e == -127) {  // subnormal: normalize
+        e = -126;
+        while (!(m & 0x800000u)) {
+            m <<= 1;
+            --e;
+        }
+    } else {
+        m |= 0x800000u;
+    }
+    return {m, e};
+}
+
+/// float atan2 in integers (targets without a double FPU), correctly rounded with the bits of
+/// atan2_float (math/inverse_trig.hpp), which it follows step by step: Annex F's values for
+/// zeros, infinities and NaN; for x > 0 and |y/x| < 2^-26 (exponents 27 apart) the quotient,
+/// exactly rounded from a truncated 64-bit quotient (it is a float midpoint exactly or at least
+/// 2^15 of its units from one, so round_fixed decides unless it is exactly one: then toward
+/// zero); elsewhere m pi/2 -+ atan(n / d), n <= d, in fixed point (atan_fixed, within 2^-59.5;
+/// the octant's constants and sums in Q62 add 2^-61.6: within round_fixed's 2^-58) and, where
+/// round_fixed cannot decide, the 192-bit path of double's atan2 (inverse_trig_wide, integers
+/// only) rounded to float once.
+constexpr float atan2_float_int(float y, float x) noexcept {
+    const std::uint32_t by = __builtin_bit_cast(std::uint32_t, y), bx = __builtin_bit_cast(std::uint32_t, x);
+    const std::uint32_t ay = by & 0x7fffffffu, ax = bx & 0x7fffffffu, sign = by & 0x80000000u;
+    const bool xneg = (bx >> 31) != 0;
+    constexpr std::uint32_t inf = 0x7f800000u, pi = 0x40490fdbu, pio2 = 0x3fc90fdbu, pio4 = 0x3f490fdbu,
+                            three_pio4 = 0x4016cbe4u;
+    if (ay > inf || ax > inf) return __builtin_bit_cast(float, 0x7fc00000u);  // NaN
+    if (ay == 0) return __builtin_bit_cast(float, sign | (xneg ? pi : 0u));
+    if (ay == inf) return __builtin_bit_cast(float, sign | (ax == inf ? (xneg ? three_pio4 : pio4) : pio2));
+    if (ax == inf) return __builtin_bit_cast(float, sign | (xneg ? pi : 0u));
+    if (ax == 0) return __builtin_bit_cast(float, sign | pio2);
+    const float_parts py = parts_of(ay), px = parts_of(ax);
+    const fixed_real fy{std::uint64_t(py.m) << 40, 63 - py.e}, fx{std::uint64_t(px.m) << 40, 63 - px.e};
+    if (!xneg && px.e - py.e >= 27) {
+        const fixed_real q = div_fixed(fy, fx);
+        const float_rounded r = round_fixed(q, sign != 0);
+        // An exact midpoint (the quotient is exact, so round_fixed rounded it up): toward zero.
+        return r.decided ? r.value : __builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, r.value) - 1u);
+    }
+    const bool steep = py.e > px.e || (py.e == px.e && py.m > px.m), minus = steep != xneg;
+    const fixed_real n = steep ? fx : fy, d = steep ? fy : fx;
+    const int m = steep ? 1 : xneg ? 2 : 0;
+    const fixed_real a = atan_fixed(div_fixed(n, d));
+    fixed_real v = a;
+    if (m != 0) {
+        // m pi/2 -+ a in Q62 (< 2.4).
+        constexpr std::uint64_t pio2_q62 = 0x6487ed5110b4611au;  // pi/2 2^62, truncated
+        const std::uint64_t a62 = a.e - 62 >= 64 ? 0 : a.m >> (a.e - 62);
+        const std::uint64_t base = m == 1 ? pio2_q62 : 2 * pio2_q62, r = minus ? base - a62 : base + a62;
+        int lz = 0;
+        while (!((r << lz) >> 63)) ++lz;
+        v = fixed_real{r << lz, 62 + lz};
+    }
+    const float_rounded r = round_fixed(v, sign != 0);
+    if (r.decided) return r.value;
+    const float_parts pn = steep ? px : py, pd = steep ? py : px;
+    const wide_float w = inverse_trig_wide(make_wide(std::uint64_t(pn.m) << 40, 0, 0, 0, pn.e, false),
+                                           make_wide(std::uint64_t(pd.m) << 40, 0, 0, 0, pd.e, false), m, minus);
+    const float f = to_nearest<float>(w);
+    return sign != 0 ? -f : f;
 }
 
 }  // namespace cxform::detail
