@@ -209,6 +209,79 @@ inline constexpr std::array<float_correction, 4> cos_float_corrections{{
 }};
 inline constexpr std::array<float_correction, 0> tan_float_corrections{};
 
+// float at run time where double arithmetic is in hardware: double's reduction and plain double
+// polynomials (sin_cos_in_double) give sin, cos and tan within 2^-49.3; unless the result lies
+// within 64 double ulps (2^-47 relative, over four times that) of a midpoint between two floats,
+// rounding it gives the correctly rounded float, which the double path gives too (correctly
+// rounded, then corrected from its list): the same bits, so constant evaluation keeps the double
+// path alone. |x| < 2^-12, |x| > medium_limit, NaN, infinities and the undecided results (about
+// one in 2^22) take the double path. Checked on every input: bench/math/exhaustive_float.sh.
+
+// sin r = r + r^3 (s3 + z (s5 + ... + s15)) and cos r = 1 - z/2 + z^2 (c4 + ... + c16), z = r^2,
+// Taylor coefficients rounded once; truncation below 2^-53.7 and 2^-58.8 of the result on
+// |r| <= pi/4.
+#define CXFORM_FLOAT_SIN_POLY(M, K, z)                                                             \
+    (K::s3 + M(z, K::s5 + M(z, K::s7 + M(z, K::s9 + M(z, K::s11 + M(z, K::s13 + M(z, K::s15)))))))
+#define CXFORM_FLOAT_COS_POLY(M, K, z)                                                             \
+    (K::c4 + M(z, K::c6 + M(z, K::c8 + M(z, K::c10 + M(z, K::c12 + M(z, K::c14 + M(z, K::c16)))))))
+
+/// sin r and cos r for the float path below (2^-12 <= |x| <= medium_limit<double>), in plain
+/// double, each within 2^-50.5 relative: the reduction q pi/2 + hi + lo (2^-70.6); sin r as hi + (lo + hi z P(z)), whose
+/// cubic part (at most 0.09 of the result, ~8 roundings) and final sum give 2^-52, lo's missing
+/// factor cos r 2^-53.7 and the truncation 2^-53.7; cos r as (1 - z/2) + (z^2 Q(z) - hi lo): two
+/// roundings, z's (2^-53.2 of the result) and the rest's, over cos r >= 0.7: 2^-51.
+constexpr double sin_in_double(double hi, double lo) noexcept {
+    using K = trig_coefficients<double>;
+    const double z = CXFORM_MUL(hi, hi);
+    return hi + (lo + CXFORM_MUL(CXFORM_MUL(hi, z), CXFORM_POLY(CXFORM_FLOAT_SIN_POLY, K, z)));
+}
+constexpr double cos_in_double(double hi, double lo) noexcept {
+    using K = trig_coefficients<double>;
+    const double z = CXFORM_MUL(hi, hi);
+    return (1.0 - 0.5 * z) + (CXFORM_MUL(CXFORM_MUL(z, z), CXFORM_POLY(CXFORM_FLOAT_COS_POLY, K, z)) - CXFORM_MUL(hi, lo));
+}
+/// The reduction for them: |x| <= pi/4 as it is, else reduce_medium.
+constexpr reduced<double> reduced_for_float(double ax) noexcept {
+    return ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0} : reduce_medium(ax);
+}
+/// sin x (cosine: cos x) as above, only the one polynomial its quadrant needs.
+constexpr double sin_or_cos_in_double(double x, bool cosine) noexcept {
+    const double ax = x < 0.0 ? -x : x;
+    const reduced<double> r = reduced_for_float(ax);
+    const int q = cosine ? r.q + 1 : r.q;
+    const double v = (q & 1) ? cos_in_double(r.hi, r.lo) : sin_in_double(r.hi, r.lo);
+    return ((q & 2) != 0) != (x < 0.0 && !cosine) ? -v : v;
+}
+/// Both, from one reduction (sincos and tan).
+struct sin_cos_double {
+    double sin, cos;
+};
+constexpr sin_cos_double sin_cos_in_double(double x) noexcept {
+    const double ax = x < 0.0 ? -x : x;
+    const reduced<double> r = reduced_for_float(ax);
+    const double s = sin_in_double(r.hi, r.lo), c = cos_in_double(r.hi, r.lo),
+                 sg = (r.q & 2) ? -1.0 : 1.0, sv = sg * ((r.q & 1) ? c : s), cv = sg * ((r.q & 1) ? -s : c);
+    return {x < 0.0 ? -sv : sv, cv};
+}
+
+#undef CXFORM_FLOAT_SIN_POLY
+#undef CXFORM_FLOAT_COS_POLY
+
+/// True when v, within 16 double ulps of f(x), rounds to the same float as f(x): its 29 bits
+/// below float precision are more than 64 from 2^28 (a midpoint). Results in the float normal
+/// range (|sin x|, |tan x| >= 2^-13 here; |cos x| >= 2^-29, as close as a float comes to a
+/// multiple of pi/2).
+constexpr bool float_rounding_decided(double v) noexcept {
+    const std::uint64_t low = __builtin_bit_cast(std::uint64_t, v) & 0x1fffffffu;
+    return low + 64u - 0x10000000u > 128u;  // unsigned: |low - 2^28| > 64
+}
+
+/// Whether a float x takes the run-time double evaluation above.
+constexpr bool float_in_double_range(float x) noexcept {
+    const float ax = x < 0.0f ? -x : x;
+    return ax >= 0x1p-12f && static_cast<double>(ax) <= medium_limit<double>;
+}
+
 }  // namespace detail
 
 /// sin x, x in radians. float: correctly rounded (evaluated in double and rounded once, with
@@ -228,6 +301,11 @@ template <ieee_floating T>
     else if constexpr (std::is_same_v<T, float>) {
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::sin_float_int(x);
+#else
+        if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
+            const double v = detail::sin_or_cos_in_double(static_cast<double>(x), false);
+            if (detail::float_rounding_decided(v)) return static_cast<float>(v);
+        }
 #endif
         const double y = detail::sin_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::sin_float_corrections);
@@ -246,6 +324,11 @@ template <ieee_floating T>
     else if constexpr (std::is_same_v<T, float>) {
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::cos_float_int(x);
+#else
+        if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
+            const double v = detail::sin_or_cos_in_double(static_cast<double>(x), true);
+            if (detail::float_rounding_decided(v)) return static_cast<float>(v);
+        }
 #endif
         const double y = detail::cos_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::cos_float_corrections);
@@ -264,6 +347,12 @@ template <ieee_floating T>
     else if constexpr (std::is_same_v<T, float>) {
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::tan_float_int(x);
+#else
+        if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
+            const detail::sin_cos_double k = detail::sin_cos_in_double(static_cast<double>(x));
+            const double v = k.sin / k.cos;  // within 2^-49.3
+            if (detail::float_rounding_decided(v)) return static_cast<float>(v);
+        }
 #endif
         const double y = detail::tan_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::tan_float_corrections);
@@ -281,6 +370,12 @@ template <ieee_floating T>
         if (!__builtin_is_constant_evaluated()) {
             const detail::float_pair r = detail::sincos_float_int_pair(x);
             return {r.sin, r.cos};
+        }
+#else
+        if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
+            const detail::sin_cos_double k = detail::sin_cos_in_double(static_cast<double>(x));
+            if (detail::float_rounding_decided(k.sin) && detail::float_rounding_decided(k.cos))
+                return {static_cast<float>(k.sin), static_cast<float>(k.cos)};
         }
 #endif
         const auto r = detail::sincos_impl(static_cast<double>(x));
