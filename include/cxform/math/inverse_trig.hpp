@@ -380,10 +380,10 @@ inline constexpr std::array<float_correction, 2> atan_float_corrections{{
 
 /// atan x in radians, in [-pi/2, pi/2]. float: correctly rounded (evaluated in double, rounded
 /// once, the inputs where that rounds the wrong way corrected: float_rounding.hpp; every float
-/// input checked); double: correctly rounded (a fast path with a proved error bound and Ziv's rounding test, an
-/// accurate path in 192-bit integer arithmetic when the test fails; GCC's constant folding of the
-/// builtin in constant expressions, the same bits); long double: error <= 1 ulp (measured:
-/// docs/math.md).
+/// input checked); double: correctly rounded (a fast path with a proved error bound and Ziv's
+/// rounding test, an accurate path in 192-bit integer arithmetic when the test fails; GCC's
+/// constant folding of the builtin in constant expressions, the same bits); long double: error <= 1
+/// ulp (measured: docs/math.md).
 /// atan(±0) = ±0, atan(±inf) = ±pi/2 (rounded), atan(NaN) = NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T atan(T x) noexcept {
@@ -401,13 +401,13 @@ template <ieee_floating T>
 }
 
 /// The angle of the point (x, y) in radians, in [-pi, pi] (C's atan2: y first). float: correctly
-/// rounded (detail::atan2_float; at run time on targets without a double FPU, in integers with
-/// the same bits: float_trig_int.hpp); double: correctly rounded (a fast path with a proved error bound and Ziv's rounding test, an
-/// accurate path in 192-bit integer arithmetic when the test fails; GCC's constant folding of the
-/// builtin in constant expressions, the same bits); long double: error <= 1 ulp (measured:
-/// docs/math.md). Annex F special values: atan2(±0, +0) = ±0, atan2(±0, -0) = ±pi,
-/// atan2(±0, x<0) = ±pi, atan2(y>0, ±0) = pi/2, atan2(±inf, +inf) = ±pi/4,
-/// atan2(±inf, -inf) = ±3pi/4, atan2(±y, +inf) = ±0, atan2(±y, -inf) = ±pi, NaN gives NaN.
+/// rounded (detail::atan2_float; at run time on targets without a double FPU, in integers with the
+/// same bits: float_trig_int.hpp); double: correctly rounded (a fast path with a proved error bound
+/// and Ziv's rounding test, an accurate path in 192-bit integer arithmetic when the test fails;
+/// GCC's constant folding of the builtin in constant expressions, the same bits); long double:
+/// error <= 1 ulp (measured: docs/math.md). Annex F special values: atan2(±0, +0) = ±0, atan2(±0,
+/// -0) = ±pi, atan2(±0, x<0) = ±pi, atan2(y>0, ±0) = pi/2, atan2(±inf, +inf) = ±pi/4, atan2(±inf,
+/// -inf) = ±3pi/4, atan2(±y, +inf) = ±0, atan2(±y, -inf) = ±pi, NaN gives NaN.
 template <ieee_floating T>
 [[nodiscard]] constexpr T atan2(T y, T x) noexcept {
     // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.

@@ -226,10 +226,11 @@ inline constexpr std::array<float_correction, 0> tan_float_corrections{};
     (K::c4 + M(z, K::c6 + M(z, K::c8 + M(z, K::c10 + M(z, K::c12 + M(z, K::c14 + M(z, K::c16)))))))
 
 /// sin r and cos r for the float path below (2^-12 <= |x| <= medium_limit<double>), in plain
-/// double, each within 2^-50.5 relative: the reduction q pi/2 + hi + lo (2^-70.6); sin r as hi + (lo + hi z P(z)), whose
-/// cubic part (at most 0.09 of the result, ~8 roundings) and final sum give 2^-52, lo's missing
-/// factor cos r 2^-53.7 and the truncation 2^-53.7; cos r as (1 - z/2) + (z^2 Q(z) - hi lo): two
-/// roundings, z's (2^-53.2 of the result) and the rest's, over cos r >= 0.7: 2^-51.
+/// double, each within 2^-50.5 relative: the reduction q pi/2 + hi + lo (2^-70.6); sin r as hi +
+/// (lo + hi z P(z)), whose cubic part (at most 0.09 of the result, ~8 roundings) and final sum give
+/// 2^-52, lo's missing factor cos r 2^-53.7 and the truncation 2^-53.7; cos r as (1 - z/2) + (z^2
+/// Q(z) - hi lo): two roundings, z's (2^-53.2 of the result) and the rest's, over cos r >= 0.7:
+/// 2^-51.
 constexpr double sin_in_double(double hi, double lo) noexcept {
     using K = trig_coefficients<double>;
     const double z = CXFORM_MUL(hi, hi);

@@ -1,9 +1,10 @@
-// cxform — float sin, cos, tan, atan, asin and acos in integer arithmetic, for targets without a
-// double-precision FPU (Cortex-M4F and other single-precision-only or FPU-less targets), where
-// evaluating in double would mean software double arithmetic. Correctly rounded, so the bits are
-// those of the double path used everywhere else (both are the unique correctly rounded float;
-// every input checked: docs/math.md). 64-bit integer arithmetic only at run time (32 x 32 ->
-// 64-bit multiplies); the few constants derived from doubles are computed by the compiler.
+// cxform — float sin, cos, tan, atan, asin, acos and atan2 in integer arithmetic, for targets
+// without a double-precision FPU (Cortex-M4F and other single-precision-only or FPU-less targets),
+// where evaluating in double would mean software double arithmetic. Correctly rounded, so the bits
+// are those of the double path used everywhere else (both are the unique correctly rounded float;
+// every input checked, atan2 on random pairs and its hard cases: docs/math.md). 64-bit integer
+// arithmetic only at run time (32 x 32 -> 64-bit multiplies); the few constants derived from
+// doubles are computed by the compiler.
 // Distributed under the Boost Software License, Version 1.0.
 #pragma once
 
@@ -17,11 +18,11 @@
 
 namespace cxform::detail {
 
-/// Run-time float sin, cos, tan (also of angles in degrees and turns), atan, asin, acos and atan2 use
-/// this path on targets without hardware double arithmetic (Arm without a double-precision FPU,
+/// Run-time float sin, cos, tan (also of angles in degrees and turns), atan, asin, acos and atan2
+/// use this path on targets without hardware double arithmetic (Arm without a double-precision FPU,
 /// RISC-V without the D extension); 0 elsewhere. Define it to 1 to use the path anywhere
-/// (tests/math_float_int checks it against the double path on the host); targets this test does
-/// not know (an ESP32's single-precision FPU, say) can define it to 1 too.
+/// (tests/math_float_int checks it against the double path on the host); targets this test does not
+/// know (an ESP32's single-precision FPU, say) can define it to 1 too.
 #if !defined(CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS)
 #  if (defined(__arm__) && !(defined(__ARM_FP) && (__ARM_FP & 8))) || \
       (defined(__riscv) && !(defined(__riscv_flen) && __riscv_flen >= 64))

@@ -1,8 +1,8 @@
-// cxform — a 192-bit binary floating-point number in integer arithmetic, for the accurate paths
-// of the correctly rounded functions: add, multiply, divide by a small integer, divide, round to
-// double or float. Each operation truncates its exact result to 192 bits (relative error below 2^-191,
-// unless a subtraction cancels); integers only, so the bits are the same in constant evaluation
-// and at run time on every target.
+// cxform — a 192-bit binary floating-point number in integer arithmetic, for the accurate paths of
+// the correctly rounded functions: add, multiply, divide by a small integer, divide, round to
+// double or float. Each operation truncates its exact result to 192 bits (relative error below
+// 2^-191, unless a subtraction cancels); integers only, so the bits are the same in constant
+// evaluation and at run time on every target.
 // Distributed under the Boost Software License, Version 1.0.
 #pragma once
 
