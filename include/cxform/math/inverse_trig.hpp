@@ -361,6 +361,63 @@ constexpr T acos_impl(T x) noexcept {
     return a.hi + a.lo;
 }
 
+// float at run time where double arithmetic is in hardware, as for sin, cos and tan (trig.hpp):
+// plain double evaluations below give atan, asin and acos within 2^-49.5; unless the result lies
+// within 64 double ulps (2^-47 relative) of a float midpoint (float_rounding_decided), rounding
+// it is the correctly rounded float, which the double path gives too, so the bits are the same
+// and constant evaluation keeps the double path alone. Checked on every input
+// (bench/math/exhaustive_float.sh).
+
+/// atan v for 0 <= v <= 1 in plain double, within 2^-50.2 relative: c = k/256 nearest v, t =
+/// (v - c) / (1 + v c) (within 2^-51 relative: the difference, the denominator's two roundings,
+/// the quotient), |t| <= 2^-9 < |result| (k = 1 the worst: |t| about the result), atan c from
+/// atan_table, atan t = t + t^3 (-1/3 + z/5 - z^2/7); three sums (2^-53 each).
+constexpr double atan_in_double(double v) noexcept {
+    const double fk = static_cast<double>(static_cast<int>(v * 256.0 + 0.5)), c = fk * 0x1p-8,
+                 t = (v - c) / (1.0 + CXFORM_MUL(v, c)), z = CXFORM_MUL(t, t),
+                 p = CXFORM_MUL(CXFORM_MUL(t, z), -0x1.5555555555555p-2 + CXFORM_MUL(z, 0x1.999999999999ap-3 - CXFORM_MUL(z, 0x1.2492492492492p-3)));
+    return atan_table[static_cast<int>(fk)][0] + (atan_table[static_cast<int>(fk)][1] + (t + p));
+}
+
+/// m pi/2 + a (or - a, when `minus`) for m = 0, 1, 2, 0 <= a <= pi/4, in double: two roundings.
+constexpr double octant_in_double(double a, int m, bool minus) noexcept {
+    using C = trig_constants<double>;
+    return m == 0 ? (minus ? -a : a) : (m * C::pio2_hi + (minus ? -a : a)) + m * C::pio2_lo;
+}
+
+/// atan x for a float 2^-12 <= |x| <= 2^24 in double, within 2^-49.8: atan_in_double(|x|), or
+/// pi/2 - atan_in_double(1/|x|) above 1 (1/|x| within 2^-53, which moves atan by less).
+constexpr double atan_float_in_double(double x) noexcept {
+    const double ax = x < 0.0 ? -x : x,
+                 r = ax <= 1.0 ? atan_in_double(ax) : octant_in_double(atan_in_double(1.0 / ax), 1, true);
+    return x < 0.0 ? -r : r;
+}
+
+/// asin x (acos x, when `acos`) for a float 2^-12 <= |x| < 1 in double, within 2^-49.5: s =
+/// sqrt((1 - |x|)(1 + |x|)) (both factors exact; 2^-52.4), atan_in_double of the smaller of |x|
+/// and s over the larger (2^-51.7 more), placed as asin_impl and acos_impl place it.
+constexpr double asin_acos_float_in_double(double x, bool acos) noexcept {
+    const bool xneg = x < 0.0;
+    const double ax = xneg ? -x : x, s = cxform::sqrt((1.0 - ax) * (1.0 + ax));
+    const bool steep = ax > s;
+    const double a = atan_in_double(steep ? s / ax : ax / s);
+    if (acos) return steep ? octant_in_double(a, xneg ? 2 : 0, xneg) : octant_in_double(a, 1, !xneg);
+    const double r = steep ? octant_in_double(a, 1, true) : a;
+    return xneg ? -r : r;
+}
+
+/// atan2 of floats y, x, both finite and nonzero with |y/x| in [2^-100, 2^100] (results in the
+/// float normal range), in double, within 2^-49.6: atan_in_double of the smaller magnitude over
+/// the larger (one rounded division), placed as atan2_impl places it.
+constexpr double atan2_float_in_double(double y, double x) noexcept {
+    const bool xneg = x < 0.0;
+    const double ay = y < 0.0 ? -y : y, ax = xneg ? -x : x;
+    const bool steep = ay > ax;
+    const double r = octant_in_double(atan_in_double(steep ? ax / ay : ay / ax), steep ? 1 : xneg ? 2 : 0,
+                                      steep != xneg);
+    return y < 0.0 ? -r : r;
+}
+
 // The float inputs whose double evaluation rounds to the wrong float (float_rounding.hpp), with
 // the correctly rounded results: every one of the 2^32 inputs was checked by
 // `bench/math/exhaustive_float.sh BUILD asin acos atan` (docs/math.md).
@@ -393,6 +450,11 @@ template <ieee_floating T>
     else if constexpr (std::is_same_v<T, float>) {
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::atan_float_int(x);
+#else
+        if (const float ax = x < 0.0f ? -x : x; !__builtin_is_constant_evaluated() && ax >= 0x1p-12f && ax <= 0x1p24f) {
+            const double v = detail::atan_float_in_double(static_cast<double>(x));
+            if (detail::float_rounding_decided(v)) return static_cast<float>(v);
+        }
 #endif
         const double y = detail::atan_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::atan_float_corrections);
@@ -416,6 +478,14 @@ template <ieee_floating T>
     else if constexpr (std::is_same_v<T, float>) {
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::atan2_float_int(y, x);
+#else
+        if (const double ay = y < 0.0f ? -static_cast<double>(y) : static_cast<double>(y),
+                         ax = x < 0.0f ? -static_cast<double>(x) : static_cast<double>(x);
+            !__builtin_is_constant_evaluated() && ax > 0.0 && ax <= 0x1p128 && ay >= ax * 0x1p-100 &&
+            ay <= ax * 0x1p100) {
+            const double v = detail::atan2_float_in_double(static_cast<double>(y), static_cast<double>(x));
+            if (detail::float_rounding_decided(v)) return static_cast<float>(v);
+        }
 #endif
         return detail::atan2_float(y, x);
     } else
@@ -434,6 +504,11 @@ template <ieee_floating T>
     else if constexpr (std::is_same_v<T, float>) {
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::asin_float_int(x);
+#else
+        if (const float ax = x < 0.0f ? -x : x; !__builtin_is_constant_evaluated() && ax >= 0x1p-12f && ax < 1.0f) {
+            const double v = detail::asin_acos_float_in_double(static_cast<double>(x), false);
+            if (detail::float_rounding_decided(v)) return static_cast<float>(v);
+        }
 #endif
         const double y = detail::asin_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::asin_float_corrections);
@@ -452,6 +527,11 @@ template <ieee_floating T>
     else if constexpr (std::is_same_v<T, float>) {
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::acos_float_int(x);
+#else
+        if (const float ax = x < 0.0f ? -x : x; !__builtin_is_constant_evaluated() && ax >= 0x1p-12f && ax < 1.0f) {
+            const double v = detail::asin_acos_float_in_double(static_cast<double>(x), true);
+            if (detail::float_rounding_decided(v)) return static_cast<float>(v);
+        }
 #endif
         const double y = detail::acos_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::acos_float_corrections);

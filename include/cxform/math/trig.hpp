@@ -268,16 +268,9 @@ constexpr sin_cos_double sin_cos_in_double(double x) noexcept {
 #undef CXFORM_FLOAT_SIN_POLY
 #undef CXFORM_FLOAT_COS_POLY
 
-/// True when v, within 16 double ulps of f(x), rounds to the same float as f(x): its 29 bits
-/// below float precision are more than 64 from 2^28 (a midpoint). Results in the float normal
-/// range (|sin x|, |tan x| >= 2^-13 here; |cos x| >= 2^-29, as close as a float comes to a
+/// Whether a float x takes the run-time double evaluation above (its results are in the float
+/// normal range: |sin x|, |tan x| >= 2^-13; |cos x| >= 2^-29, as close as a float comes to a
 /// multiple of pi/2).
-constexpr bool float_rounding_decided(double v) noexcept {
-    const std::uint64_t low = __builtin_bit_cast(std::uint64_t, v) & 0x1fffffffu;
-    return low + 64u - 0x10000000u > 128u;  // unsigned: |low - 2^28| > 64
-}
-
-/// Whether a float x takes the run-time double evaluation above.
 constexpr bool float_in_double_range(float x) noexcept {
     const float ax = x < 0.0f ? -x : x;
     return ax >= 0x1p-12f && static_cast<double>(ax) <= medium_limit<double>;

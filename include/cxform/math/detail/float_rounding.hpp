@@ -48,6 +48,14 @@ constexpr float_split split_at_midpoint(double hi, double lo) noexcept {
     return {f, g, fd > m ? (hi - m) + lo : (m - hi) - lo};
 }
 
+/// True when v, within 16 double ulps of f(x), rounds to the same float as f(x) (the run-time
+/// fast paths of the float functions): its 29 bits below float precision are more than 64 from
+/// 2^28 (a midpoint). For results in the float normal range.
+constexpr bool float_rounding_decided(double v) noexcept {
+    const std::uint64_t low = __builtin_bit_cast(std::uint64_t, v) & 0x1fffffffu;
+    return low + 64u - 0x10000000u > 128u;  // unsigned: |low - 2^28| > 64
+}
+
 }  // namespace cxform::detail
 
 /// float(y) for y, the double evaluation of a float function at x, made correctly rounded by
