@@ -473,11 +473,10 @@ int atan2_float_error(long n) {
             mpfr_set_d(t, ys, MPFR_RNDN);
             mpfr_set_d(h, x < 0 ? -xs : xs, MPFR_RNDN);
             mpfr_atan2(e, t, h, MPFR_RNDN);
-            const bool steep = ys > xs, minus = steep != (x < 0);
-            const double num = steep ? xs : ys, den = steep ? ys : xs, m = steep ? 1.0 : x < 0 ? 2.0 : 0.0;
-            const dd<double> a = octant_angle(atan_table_kernel({num, 0.0}, {den, 0.0}), m, minus);
+            const atan2_octant o = octant_of(ys, xs, x < 0);
+            const dd<double> a = octant_angle(atan_table_kernel({o.n, 0.0}, {o.d, 0.0}), o.m, o.minus);
             worst_fast = std::max(worst_fast, relative_error(a, e, t));
-            cxform_mpfr::set_wide(t, inverse_trig_wide(to_wide(num), to_wide(den), static_cast<int>(m), minus));
+            cxform_mpfr::set_wide(t, inverse_trig_wide(to_wide(o.n), to_wide(o.d), o.m, o.minus));
             mpfr_sub(t, t, e, MPFR_RNDN);
             mpfr_div(t, t, e, MPFR_RNDN);
             worst_accurate = std::max(worst_accurate, std::fabs(mpfr_get_d(t, MPFR_RNDN)));

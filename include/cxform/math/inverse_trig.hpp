@@ -192,7 +192,7 @@ constexpr double atan_impl(double x) noexcept {
     if (ax > 0x1p56) return x < 0.0 ? -trig_constants<double>::pio2_hi : trig_constants<double>::pio2_hi;
     CXFORM_DETAIL_FOLDED(__builtin_atan, x)
     const dd<double> a = ax <= 1.0 ? atan_table_kernel({ax, 0.0}, {1.0, 0.0})
-                                   : octant_angle(atan_table_kernel({1.0, 0.0}, {ax, 0.0}), 1.0, true);
+                                   : octant_angle(atan_table_kernel({1.0, 0.0}, {ax, 0.0}), 1, true);
     const double r = CXFORM_DETAIL_ROUNDS_CLEARLY(a, atan_fast_bound) ? a.hi + a.lo
                    : ax <= 1.0 ? inverse_trig_accurate(to_wide(ax), wide_one, 0, false)
                                : inverse_trig_accurate(wide_one, to_wide(ax), 1, true);
@@ -236,12 +236,11 @@ constexpr double atan2_impl(double y, double x) noexcept {
         const bool scaled = !(ax >= 0x1p-300 && ax <= 0x1p300);
         const double xs = scaled ? scale_by_pow2(ax, -exponent_of(ax)) : ax,
                      ys = scaled ? scale_by_pow2(ay, -exponent_of(ax)) : ay;
-        const bool steep = ys > xs, minus = steep != xneg;
-        const double n = steep ? xs : ys, d = steep ? ys : xs, m = steep ? 1.0 : xneg ? 2.0 : 0.0;
-        const dd<double> a = octant_angle(atan_table_kernel({n, 0.0}, {d, 0.0}), m, minus);
+        const atan2_octant o = octant_of(ys, xs, xneg);
+        const dd<double> a = octant_angle(atan_table_kernel({o.n, 0.0}, {o.d, 0.0}), o.m, o.minus);
         r = CXFORM_DETAIL_ROUNDS_CLEARLY(a, atan_fast_bound)
                 ? a.hi + a.lo
-                : inverse_trig_accurate(to_wide(n), to_wide(d), static_cast<int>(m), minus);
+                : inverse_trig_accurate(to_wide(o.n), to_wide(o.d), o.m, o.minus);
     }
     return yneg ? -r : r;
 }
@@ -256,7 +255,7 @@ constexpr double asin_impl(double x) noexcept {
         // asin x = atan(x / s), s = sqrt(1 - x^2); pi/2 - atan(s / x) above the diagonal.
         const dd<double> s = sqrt_one_minus_square(ax);
         const bool steep = ax > s.hi;
-        const dd<double> a = steep ? octant_angle(atan_table_kernel(s, {ax, 0.0}), 1.0, true)
+        const dd<double> a = steep ? octant_angle(atan_table_kernel(s, {ax, 0.0}), 1, true)
                                    : atan_table_kernel({ax, 0.0}, s);
         r = CXFORM_DETAIL_ROUNDS_CLEARLY(a, atan_fast_bound)
                 ? a.hi + a.lo
@@ -277,13 +276,13 @@ constexpr double acos_impl(double x) noexcept {
     const double ax = xneg ? -x : x;
     const dd<double> s = sqrt_one_minus_square(ax);
     const bool flat = s.hi <= ax, minus = flat ? xneg : !xneg;
-    const double m = flat ? (xneg ? 2.0 : 0.0) : 1.0;
+    const int m = flat ? (xneg ? 2 : 0) : 1;
     const dd<double> a = octant_angle(flat ? atan_table_kernel(s, {ax, 0.0})
                                       : ax < 0x1p-60 ? dd<double>{ax, 0.0}
                                                      : atan_table_kernel({ax, 0.0}, s),
                                       m, minus);
     return CXFORM_DETAIL_ROUNDS_CLEARLY(a, atan_fast_bound) ? a.hi + a.lo
-           : flat ? inverse_trig_accurate(wide_sqrt_one_minus_square(ax, s.hi), to_wide(ax), static_cast<int>(m), minus)
+           : flat ? inverse_trig_accurate(wide_sqrt_one_minus_square(ax, s.hi), to_wide(ax), m, minus)
                   : inverse_trig_accurate(to_wide(ax), wide_sqrt_one_minus_square(ax, s.hi), 1, minus);
 }
 
@@ -320,14 +319,13 @@ constexpr float atan2_float(float yf, float xf) noexcept {
         r = s.dist > 0.0 ? s.nearer : s.dist < 0.0 ? s.farther : toward_zero;
     } else {
         // The octant as in atan2_impl: m pi/2 -+ atan(n / d), n <= d, both in [2^-277, 2^278].
-        const bool steep = ys > xs, minus = steep != xneg;
-        const double n = steep ? xs : ys, d = steep ? ys : xs, m = steep ? 1.0 : xneg ? 2.0 : 0.0;
-        const dd<double> a = octant_angle(atan_table_kernel({n, 0.0}, {d, 0.0}), m, minus);
+        const atan2_octant o = octant_of(ys, xs, xneg);
+        const dd<double> a = octant_angle(atan_table_kernel({o.n, 0.0}, {o.d, 0.0}), o.m, o.minus);
         const float_split s = split_at_midpoint(a.hi, a.lo);
         const double bound = a.hi * atan_fast_bound;
         r = s.dist > bound    ? s.nearer
           : s.dist < -bound ? s.farther
-                            : to_nearest<float>(inverse_trig_wide(to_wide(n), to_wide(d), static_cast<int>(m), minus));
+                            : to_nearest<float>(inverse_trig_wide(to_wide(o.n), to_wide(o.d), o.m, o.minus));
     }
     return yneg ? -r : r;
 }
@@ -412,9 +410,8 @@ constexpr double asin_acos_float_in_double(double x, bool acos) noexcept {
 constexpr double atan2_float_in_double(double y, double x) noexcept {
     const bool xneg = x < 0.0;
     const double ay = y < 0.0 ? -y : y, ax = xneg ? -x : x;
-    const bool steep = ay > ax;
-    const double r = octant_in_double(atan_in_double(steep ? ax / ay : ay / ax), steep ? 1 : xneg ? 2 : 0,
-                                      steep != xneg);
+    const atan2_octant o = octant_of(ay, ax, xneg);
+    const double r = octant_in_double(atan_in_double(o.n / o.d), o.m, o.minus);
     return y < 0.0 ? -r : r;
 }
 

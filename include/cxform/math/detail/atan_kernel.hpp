@@ -65,9 +65,21 @@ constexpr dd<double> atan_table_kernel(dd<double> n, dd<double> d) noexcept {
 
 #undef CXFORM_ATAN_TABLE_TAIL
 
+/// The octant of atan2 for |y| = ay > 0 and |x| = ax > 0 (x < 0 when xneg): atan2 = m pi/2 + a
+/// (or - a, when `minus`), a = atan(n / d) with n <= d the smaller and the larger magnitude.
+struct atan2_octant {
+    double n, d;
+    int m;
+    bool minus;
+};
+constexpr atan2_octant octant_of(double ay, double ax, bool xneg) noexcept {
+    const bool steep = ay > ax;  // above the diagonal: pi/2 -+ atan(x / y)
+    return {steep ? ax : ay, steep ? ay : ax, steep ? 1 : xneg ? 2 : 0, steep != xneg};
+}
+
 /// double only: m pi/2 + a (or m pi/2 - a, when `minus`) for m = 0, 1, 2 and 0 <= a <= pi/4
 /// (m = 0: any a), as hi + lo: pi/2 as hi + lo (2^-107), the sum exact but for 2^-105.
-constexpr dd<double> octant_angle(dd<double> a, double m, bool minus) noexcept {
+constexpr dd<double> octant_angle(dd<double> a, int m, bool minus) noexcept {
     const double bh = m * trig_constants<double>::pio2_hi, bl = m * trig_constants<double>::pio2_lo,
                  ah = minus ? -a.hi : a.hi, al = minus ? -a.lo : a.lo, s = bh + ah, sb = s - bh,
                  lo = ((bh - (s - sb)) + (ah - sb)) + (bl + al), hi = s + lo;
