@@ -391,16 +391,35 @@ constexpr double atan_float_in_double(double x) noexcept {
     return x < 0.0 ? -r : r;
 }
 
-/// asin x (acos x, when `acos`) for a float 2^-12 <= |x| < 1 in double, within 2^-49.5: s =
-/// sqrt((1 - |x|)(1 + |x|)) (both factors exact; 2^-52.4), atan_in_double of the smaller of |x|
-/// and s over the larger (2^-51.7 more), placed as asin_impl and acos_impl place it.
+/// z P(z), within 2^-53.9 of asin(sqrt z) / sqrt z - 1 for 0 <= z <= 1/4: P = asin_float_poly
+/// (constants.hpp, 2^-51.9 from its function, times z <= 1/4) in Estrin's scheme, whose
+/// roundings move the result by less than 2^-57 of asin(sqrt z) / sqrt z (P ~ 1/6, z P <= 0.05).
+constexpr double asin_series_in_double(double z) noexcept {
+    const double* c = asin_float_poly;
+    const double z2 = CXFORM_MUL(z, z), z4 = CXFORM_MUL(z2, z2),
+                 p0 = (c[0] + CXFORM_MUL(z, c[1])) + CXFORM_MUL(z2, c[2] + CXFORM_MUL(z, c[3])),
+                 p1 = (c[4] + CXFORM_MUL(z, c[5])) + CXFORM_MUL(z2, c[6] + CXFORM_MUL(z, c[7])),
+                 p2 = (c[8] + CXFORM_MUL(z, c[9])) + CXFORM_MUL(z2, c[10] + CXFORM_MUL(z, c[11]));
+    return CXFORM_MUL(z, (p0 + CXFORM_MUL(z4, p1)) + CXFORM_MUL(CXFORM_MUL(z4, z4), p2));
+}
+
+/// asin x (acos x, when `acos`) for a float 2^-12 <= |x| < 1 in double, within 2^-50.3, with no
+/// division: for |x| <= 1/2, w = asin |x| = |x| + |x| (z P(z)), z = x^2 (2^-52.5 relative: the
+/// sum, z's rounding and the series); above, z = (1 - |x|) / 2 (exact), s = sqrt z and w = asin
+/// s the same way (2^-51.8: s's rounding more), asin |x| = pi/2 - 2 w and acos x = 2 w or pi -
+/// 2 w (2 w <= pi/3 against a result >= pi/6: 2^-50.8, two roundings more); acos x = pi/2 -
+/// asin x below 1/2 (>= pi/3: 2^-51.7).
 constexpr double asin_acos_float_in_double(double x, bool acos) noexcept {
+    using C = trig_constants<double>;
     const bool xneg = x < 0.0;
-    const double ax = xneg ? -x : x, s = cxform::sqrt((1.0 - ax) * (1.0 + ax));
-    const bool steep = ax > s;
-    const double a = atan_in_double(steep ? s / ax : ax / s);
-    if (acos) return steep ? octant_in_double(a, xneg ? 2 : 0, xneg) : octant_in_double(a, 1, !xneg);
-    const double r = steep ? octant_in_double(a, 1, true) : a;
+    const double ax = xneg ? -x : x;
+    const bool outer = ax > 0.5;
+    const double z = outer ? 0.5 * (1.0 - ax) : CXFORM_MUL(ax, ax), s = outer ? cxform::sqrt(z) : ax,
+                 w = s + CXFORM_MUL(s, asin_series_in_double(z));
+    if (acos)
+        return outer ? (xneg ? (C::pi_hi - 2.0 * w) + C::pi_lo : 2.0 * w)
+                     : (C::pio2_hi - (xneg ? -w : w)) + C::pio2_lo;
+    const double r = outer ? (C::pio2_hi - 2.0 * w) + C::pio2_lo : w;
     return xneg ? -r : r;
 }
 

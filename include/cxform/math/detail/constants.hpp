@@ -672,4 +672,14 @@ inline constexpr std::uint64_t atan_eighths_bits192[8][3] = {
 };
 inline constexpr int atan_eighths_exponent[8] = {-4, -3, -2, -2, -1, -1, -1, -1};
 
+// c_0 + c_1 z + ... + c_11 z^11 within 2^-51.9 of (asin(sqrt z) / sqrt z - 1) / z on
+// [0, 1/4]: the interpolant at 12 Chebyshev nodes, coefficients rounded to double (the error
+// measured on 20001 points of the interval).
+inline constexpr double asin_float_poly[12] = {
+    0x1555555555554fp-55, 0x13333333336da5p-56, 0x16db6db684b6a1p-57,
+    0x1f1c71f95269afp-58, 0x16e8b2b3b10be4p-58, 0x11c593c7b1d958p-58,
+    0x1c87265d47ef49p-59, 0x18522ddffa6208p-59, 0x1ff5fc4d14c735p-60,
+    0x106b9d26d10838p-58, -0x1603991d6060e0p-59, 0x1cd864394d2ff2p-58,
+};
+
 }  // namespace cxform::detail
