@@ -23,7 +23,8 @@ namespace cxform::detail {
 ///
 /// With c = k/256 nearest n.hi / d.hi (within 2^-9 (1 + 2^-40)) and atan c from atan_table
 /// (hi + lo, 2^-106), atan(n/d) = atan c + atan t, t = (n - c d) / (d + c n), |t| <= 2^-9: c d
-/// and c n are exact (c has at most 9 bits, so c times each Veltkamp half of d.hi is exact),
+/// and c n are exact (c has at most 9 bits, so c times each Veltkamp half of d.hi is exact; or
+/// the fused multiply-add, CXFORM_DETAIL_PRODUCT_ERROR: the same value),
 /// n.hi - c d.hi exactly (two_sum) plus the small terms, renormalised; t in double-double from
 /// one division (the quotient's remainder formed exactly, Dekker), within 2^-100 of the result.
 /// atan t = t + t^3 (-1/3 + z/5 - z^2/7) (z = t^2), the cubic part p evaluated at t.hi in double:
@@ -38,8 +39,10 @@ constexpr dd<double> atan_table_kernel(dd<double> n, dd<double> d) noexcept {
         c = fk * 0x1p-8,
         td = CXFORM_MUL(134217729.0, d.hi), dh = td - (td - d.hi),
         tn = CXFORM_MUL(134217729.0, n.hi), nh = tn - (tn - n.hi),
-        cd = CXFORM_MUL(c, d.hi), cd_lo = (CXFORM_MUL(c, dh) - cd) + CXFORM_MUL(c, d.hi - dh),
-        cn = CXFORM_MUL(c, n.hi), cn_lo = (CXFORM_MUL(c, nh) - cn) + CXFORM_MUL(c, n.hi - nh),
+        cd = CXFORM_MUL(c, d.hi),
+        cd_lo = CXFORM_DETAIL_PRODUCT_ERROR(c, d.hi, cd, (CXFORM_MUL(c, dh) - cd) + CXFORM_MUL(c, d.hi - dh)),
+        cn = CXFORM_MUL(c, n.hi),
+        cn_lo = CXFORM_DETAIL_PRODUCT_ERROR(c, n.hi, cn, (CXFORM_MUL(c, nh) - cn) + CXFORM_MUL(c, n.hi - nh)),
         // a = n - c d: n.hi - cd exactly (two_sum), the small rest added and renormalised.
         u = n.hi - cd, ub = u - n.hi, u_lo = (n.hi - (u - ub)) + (-cd - ub),
         rest = u_lo + ((n.lo - cd_lo) - CXFORM_MUL(c, d.lo)),
@@ -51,8 +54,8 @@ constexpr dd<double> atan_table_kernel(dd<double> n, dd<double> d) noexcept {
         tq = CXFORM_MUL(134217729.0, q), qh = tq - (tq - q), ql = q - qh,
         tb = CXFORM_MUL(134217729.0, b), bh = tb - (tb - b), bl = b - bh,
         qb = CXFORM_MUL(q, b),
-        qb_lo = ((CXFORM_MUL(qh, bh) - qb) + CXFORM_MUL(qh, bl) + CXFORM_MUL(ql, bh)) +
-                CXFORM_MUL(ql, bl),
+        qb_lo = CXFORM_DETAIL_PRODUCT_ERROR(q, b, qb, ((CXFORM_MUL(qh, bh) - qb) + CXFORM_MUL(qh, bl) +
+                                                       CXFORM_MUL(ql, bh)) + CXFORM_MUL(ql, bl)),
         rq = CXFORM_MUL((((a - qb) - qb_lo) + a_lo) - CXFORM_MUL(q, b_lo), inv),
         t = q + rq, t_lo = rq - (t - q),
         z = CXFORM_MUL(t, t), p = CXFORM_MUL(CXFORM_MUL(t, z), CXFORM_POLY(CXFORM_ATAN_TABLE_TAIL, z)),

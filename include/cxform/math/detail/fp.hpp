@@ -64,7 +64,48 @@ template <class T>
     return {s, b - (s - a)};
 }
 
-/// a * b = p + e exactly (Dekker/Veltkamp split; no FMA, so it is the same in both worlds).
+}  // namespace cxform::detail
+
+// Where double's fused multiply-add is one instruction (GCC's __FP_FAST_FMA; x86 built with FMA,
+// e.g. -march=haswell or -march=x86-64-v3; AArch64), run-time code forms the exact error of a
+// double product with it instead of Dekker's splits (2 instructions instead of 17). Both give
+// the exact error (within two_prod's precondition), so every value, hence every bit, is the
+// same; constant evaluation keeps the splits. CXFORM_DETAIL_FAST_FMA=0 keeps them at run time
+// too (tests/math_fma builds both ways and compares).
+#ifndef CXFORM_DETAIL_FAST_FMA
+#  if defined(__FP_FAST_FMA) || defined(__FMA__) || (defined(__aarch64__) && defined(__ARM_FEATURE_FMA))
+#    define CXFORM_DETAIL_FAST_FMA 1
+#  else
+#    define CXFORM_DETAIL_FAST_FMA 0
+#  endif
+#endif
+
+/// a * b - p for doubles a, b and p = a * b rounded, exactly (two_prod's precondition): the fused
+/// multiply-add at run time where it is an instruction, else `splits` (the same value by exact
+/// split products). A macro, so that the constant evaluator meets only `splits`.
+#if CXFORM_DETAIL_FAST_FMA
+#  define CXFORM_DETAIL_PRODUCT_ERROR(a, b, p, splits) \
+      (__builtin_is_constant_evaluated() ? (splits) : __builtin_fma((a), (b), -(p)))
+#else
+#  define CXFORM_DETAIL_PRODUCT_ERROR(a, b, p, splits) (splits)
+#endif
+
+namespace cxform::detail {
+
+/// a * b - p by the fused multiply-add, for two_prod<double> at run time (never called for other
+/// types: it returns 0 for them).
+template <class T>
+[[nodiscard]] constexpr T fused_product_error(T a, T b, T p) noexcept {
+    if constexpr (std::is_same_v<T, double>) {
+        return __builtin_fma(a, b, -p);
+    } else {
+        (void)a, (void)b, (void)p;
+        return T(0);
+    }
+}
+
+/// a * b = p + e exactly (Dekker/Veltkamp split; for double at run time the fused multiply-add
+/// where it is an instruction, CXFORM_DETAIL_FAST_FMA: the same e).
 /// Precondition: |a|, |b| well inside the range (no overflow of a * 2^ceil(p/2), no underflow).
 template <class T>
 [[nodiscard]] constexpr dd<T> two_prod(T a, T b) noexcept {
@@ -74,8 +115,11 @@ template <class T>
     const T tb = CXFORM_MUL(splitter, b);
     const T bh = tb - (tb - b), bl = b - bh;
     const T p = CXFORM_MUL(a, b);
-    return {p, ((CXFORM_MUL(ah, bh) - p) + CXFORM_MUL(ah, bl) + CXFORM_MUL(al, bh)) +
-                   CXFORM_MUL(al, bl)};
+    // One return statement either way: no constexpr step more for Clang.
+    return {p, std::is_same_v<T, double> && CXFORM_DETAIL_FAST_FMA && !__builtin_is_constant_evaluated()
+                   ? fused_product_error(a, b, p)
+                   : ((CXFORM_MUL(ah, bh) - p) + CXFORM_MUL(ah, bl) + CXFORM_MUL(al, bh)) +
+                         CXFORM_MUL(al, bl)};
 }
 
 /// (a.hi + a.lo) / (b.hi + b.lo) as a dd, relative error about 2^(-2p+2).
