@@ -15,6 +15,8 @@
 //   math_accuracy --trig-fast-error <n>     double sin/cos/tan: the fast path's and the accurate
 //                                           path's errors against MPFR, and the fallback rate
 //   math_accuracy --atan-fast-error <n>     the same for double atan, atan2, asin and acos
+//   math_accuracy --float-trig-fast <n>     float sin/cos/tan's run-time fast path: its reduction
+//                                           over every float, n random floats against MPFR
 //   math_accuracy --double-cr-unit deg|turn <n>  double sin/cos/tan of degrees or turns: 4n
 //                                           inputs of four kinds against MPFR's sinu/cosu/tanu
 //   math_accuracy --double-cr <fn> <dir> <n>  double: a hard-to-round list (dir/<fn>.wc) and n
@@ -625,6 +627,53 @@ int trig_fast_error(long n) {
                    worst[2] < tan_fast_bound / 2 && worst_wide < 0x1p-182 ? 0 : 1;
 }
 
+// The float fast path of sin, cos, tan (trig.hpp, sin_cos_pi32_in_double): every float x in
+// [2^-12, medium_limit] reduced (x = k pi/32 + y), with the smallest |y| where k != 0 (where the
+// proved reduction error, 2^-89.4 absolute, matters most), and n random floats of that range
+// (uniform over the encodings) against MPFR: the largest relative errors of sin, cos and tan
+// (bounds 2^-49.7 and 2^-48.6). Exit status 0 only if they hold and no |y| is below 2^-36.
+int float_trig_fast(long n) {
+    using namespace cxform::detail;
+    double min_y = 1;
+    float min_at = 0;
+    for (std::uint32_t b = std::bit_cast<std::uint32_t>(0x1p-12f);; ++b) {
+        const double x = static_cast<double>(std::bit_cast<float>(b));
+        if (!(x <= medium_limit<double>)) break;
+        const double kd = CXFORM_DETAIL_NEAREST_INTEGER(double, x * thirtytwo_over_pi),
+                     y = std::fabs(((x - kd * pi32_1) - kd * pi32_2) - kd * pi32_3);
+        if (kd >= 0.5 && y < min_y) min_y = y, min_at = static_cast<float>(x);
+    }
+    std::mt19937_64 g(20261221);
+    double worst[3] = {};
+    mpfr_t e, t;
+    mpfr_inits2(200, e, t, static_cast<mpfr_ptr>(nullptr));
+    const std::uint32_t lo = std::bit_cast<std::uint32_t>(0x1p-12f),
+                        hi = std::bit_cast<std::uint32_t>(static_cast<float>(medium_limit<double>)) - 1;
+    for (long i = 0; i < n; ++i) {
+        const float xf = std::bit_cast<float>(lo + static_cast<std::uint32_t>(g() % (hi - lo)));
+        const double x = (i & 1) ? -static_cast<double>(xf) : static_cast<double>(xf);
+        const float_sin_cos k = sin_cos_pi32_in_double(x);
+        const double got[3] = {k.sin, k.cos, k.sin / k.cos};
+        for (int f = 0; f < 3; ++f) {
+            mpfr_set_d(t, x, MPFR_RNDN);
+            if (f == 0) mpfr_sin(e, t, MPFR_RNDN);
+            if (f == 1) mpfr_cos(e, t, MPFR_RNDN);
+            if (f == 2) mpfr_tan(e, t, MPFR_RNDN);
+            mpfr_set_d(t, got[f], MPFR_RNDN);
+            mpfr_sub(t, t, e, MPFR_RNDN);
+            mpfr_div(t, t, e, MPFR_RNDN);
+            worst[f] = std::max(worst[f], std::fabs(mpfr_get_d(t, MPFR_RNDN)));
+        }
+    }
+    mpfr_clears(e, t, static_cast<mpfr_ptr>(nullptr));
+    std::printf("float sin/cos/tan fast path: smallest reduced |y| (k != 0) over every float 2^%.2f at %a; "
+                "%ld random floats: max relative error sin 2^%.2f, cos 2^%.2f (bound 2^-49.7), tan 2^%.2f "
+                "(bound 2^-48.6)\n", std::log2(min_y), static_cast<double>(min_at), n, std::log2(worst[0]),
+                std::log2(worst[1]), std::log2(worst[2]));
+    return min_y >= 0x1p-36 && worst[0] < std::exp2(-49.7) && worst[1] < std::exp2(-49.7) &&
+                   worst[2] < std::exp2(-48.6) ? 0 : 1;
+}
+
 // Double correct rounding, measured (issue 13's proof for double): every input of the public
 // hard-to-round list `dir/<fn>.wc` (CORE-MATH's; ../shared/data/worst-cases/), with -x (for
 // atan2: the four sign variants and the swapped point), plus `n_random` random inputs over the
@@ -750,6 +799,7 @@ int main(int argc, char** argv) {
     if (argc == 3 && std::strcmp(argv[1], "--atan2-float-error") == 0) return atan2_float_error(std::atol(argv[2]));
     if (argc == 3 && std::strcmp(argv[1], "--atan-fast-error") == 0) return atan_fast_error(std::atol(argv[2]));
     if (argc == 3 && std::strcmp(argv[1], "--trig-fast-error") == 0) return trig_fast_error(std::atol(argv[2]));
+    if (argc == 3 && std::strcmp(argv[1], "--float-trig-fast") == 0) return float_trig_fast(std::atol(argv[2]));
     if (argc == 4 && std::strcmp(argv[1], "--double-cr-unit") == 0 &&
         (std::strcmp(argv[2], "deg") == 0 || std::strcmp(argv[2], "turn") == 0))
         return double_cr_unit(argv[2], std::atol(argv[3]));

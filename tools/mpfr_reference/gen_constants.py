@@ -184,6 +184,32 @@ def main():
         print(f"    {r},")
     print("};")
     print("inline constexpr int atan_eighths_exponent[8] = {" + ", ".join(exps) + "};")
+    # The float fast path of sin, cos, tan (trig.hpp, sin_cos_pi32_in_double): x = k pi/32 + y,
+    # with 32/pi, pi/32 in three pieces (28 + 28 bits: k pi32_1 and k pi32_2 exact for k < 2^25;
+    # the rest rounded) and sin, cos of k pi/32 for k = 0..63 as hi + lo (sin pi and cos pi/2
+    # come out exactly 0).
+    c1 = trunc_bits(PI / 32, 28)
+    c2 = trunc_bits(PI / 32 - val(c1), 28)
+    c3 = round_bits(PI / 32 - val(c1) - val(c2), 53)
+    print("\n// 32/pi, and pi/32 = pi32_1 + pi32_2 + pi32_3 (28, 28 and 53 bits; the first two truncated):")
+    print("// the float fast path's reduction.")
+    print(f"inline constexpr double thirtytwo_over_pi = {lit(round_bits(32 / PI, 53), '')};")
+    for i, c in enumerate((c1, c2, c3), 1):
+        print(f"inline constexpr double pi32_{i} = {lit(c, '')};")
+    print("// sin(k pi/32), cos(k pi/32) for k = 0..63: {sin_hi, sin_lo, cos_hi, cos_lo}, hi rounded to")
+    print("// nearest and lo the rounded rest (|error| <= 2^-106 relative; exact zeros stay zero).")
+    print("inline constexpr double sin_cos_pi32[64][4] = {")
+    for k in range(64):
+        row = []
+        for v in (mpmath.sin(k * PI / 32), mpmath.cos(k * PI / 32)):
+            if abs(v) < mpmath.mpf(2) ** -1000:
+                row += ["0.0", "0.0"]
+                continue
+            hi = round_bits(v, 53)
+            lo = round_bits(v - val(hi), 53)
+            row += [lit(hi, ""), lit(lo, "")]
+        print("    {" + ", ".join(row) + "},")
+    print("};")
     # The float fast path of asin and acos (inverse_trig.hpp, asin_series_in_double): a
     # polynomial P with z P(z) ~ asin(sqrt z) / sqrt z - 1 on [0, 1/4], the interpolant of
     # g(z) = (asin(sqrt z) / sqrt z - 1) / z at 12 Chebyshev nodes, coefficients rounded to

@@ -209,64 +209,47 @@ inline constexpr std::array<float_correction, 4> cos_float_corrections{{
 }};
 inline constexpr std::array<float_correction, 0> tan_float_corrections{};
 
-// float at run time where double arithmetic is in hardware: double's reduction and plain double
-// polynomials (sin_cos_in_double) give sin, cos and tan within 2^-49.3; unless the result lies
-// within 64 double ulps (2^-47 relative, over four times that) of a midpoint between two floats,
+// float at run time where double arithmetic is in hardware: sin_cos_pi32_in_double below gives
+// sin and cos within 2^-49.7 (tan, their quotient, 2^-48.6); unless the result lies within 64
+// double ulps (2^-47 relative at least, over 2.8 times that) of a midpoint between two floats,
 // rounding it gives the correctly rounded float, which the double path gives too (correctly
-// rounded, then corrected from its list): the same bits, so constant evaluation keeps the double
-// path alone. |x| < 2^-12, |x| > medium_limit, NaN, infinities and the undecided results (about
-// one in 2^22) take the double path. Checked on every input: bench/math/exhaustive_float.sh.
+// rounded, then corrected from its list): the same bits, so constant evaluation keeps the
+// double path alone. |x| < 2^-12, |x| > medium_limit, NaN, infinities and the undecided results
+// (about one in 2^22) take the double path. Checked on every input:
+// bench/math/exhaustive_float.sh.
 
-// sin r = r + r^3 (s3 + z (s5 + ... + s15)) and cos r = 1 - z/2 + z^2 (c4 + ... + c16), z = r^2,
-// Taylor coefficients rounded once; truncation below 2^-53.7 and 2^-58.8 of the result on
-// |r| <= pi/4.
-#define CXFORM_FLOAT_SIN_POLY(M, K, z)                                                             \
-    (K::s3 + M(z, K::s5 + M(z, K::s7 + M(z, K::s9 + M(z, K::s11 + M(z, K::s13 + M(z, K::s15)))))))
-#define CXFORM_FLOAT_COS_POLY(M, K, z)                                                             \
-    (K::c4 + M(z, K::c6 + M(z, K::c8 + M(z, K::c10 + M(z, K::c12 + M(z, K::c14 + M(z, K::c16)))))))
-
-/// sin r and cos r for the float path below (2^-12 <= |x| <= medium_limit<double>), in plain
-/// double, each within 2^-50.5 relative: the reduction q pi/2 + hi + lo (2^-70.6); sin r as hi +
-/// (lo + hi z P(z)), whose cubic part (at most 0.09 of the result, ~8 roundings) and final sum give
-/// 2^-52, lo's missing factor cos r 2^-53.7 and the truncation 2^-53.7; cos r as (1 - z/2) + (z^2
-/// Q(z) - hi lo): two roundings, z's (2^-53.2 of the result) and the rest's, over cos r >= 0.7:
-/// 2^-51.
-constexpr double sin_in_double(double hi, double lo) noexcept {
-    using K = trig_coefficients<double>;
-    const double z = CXFORM_MUL(hi, hi);
-    return hi + (lo + CXFORM_MUL(CXFORM_MUL(hi, z), CXFORM_POLY(CXFORM_FLOAT_SIN_POLY, K, z)));
-}
-constexpr double cos_in_double(double hi, double lo) noexcept {
-    using K = trig_coefficients<double>;
-    const double z = CXFORM_MUL(hi, hi);
-    return (1.0 - 0.5 * z) + (CXFORM_MUL(CXFORM_MUL(z, z), CXFORM_POLY(CXFORM_FLOAT_COS_POLY, K, z)) - CXFORM_MUL(hi, lo));
-}
-/// The reduction for them: |x| <= pi/4 as it is, else reduce_medium.
-constexpr reduced<double> reduced_for_float(double ax) noexcept {
-    return ax <= 0.78539816339744830961 ? reduced<double>{ax, 0.0, 0} : reduce_medium(ax);
-}
-/// sin x (cosine: cos x) as above, only the one polynomial its quadrant needs.
-constexpr double sin_or_cos_in_double(double x, bool cosine) noexcept {
-    const double ax = x < 0.0 ? -x : x;
-    const reduced<double> r = reduced_for_float(ax);
-    const int q = cosine ? r.q + 1 : r.q;
-    const double v = (q & 1) ? cos_in_double(r.hi, r.lo) : sin_in_double(r.hi, r.lo);
-    return ((q & 2) != 0) != (x < 0.0 && !cosine) ? -v : v;
-}
-/// Both, from one reduction (sincos and tan).
-struct sin_cos_double {
+/// sin x and cos x for a float x with 2^-12 <= |x| <= medium_limit<double>, in plain double,
+/// each within 2^-49.7 relative, with no branch on x and no division:
+/// - x = k pi/32 + y, k = round(x 32/pi) (|k| < 2^25; k mod 64 picks the table row) and y = ((x
+///   - k pi32_1) - k pi32_2) - k pi32_3: the two products with the 28-bit pieces are exact, the
+///   first difference too (Sterbenz), then two roundings (2^-53 |y| each) and k pi32_3's and
+///   pi32_3's own (2^-89.4 absolute); |y| <= pi/64 (1 + 2^-40). No float in the range comes
+///   closer to a nonzero multiple of pi/32 than |y| = 2^-31.8 (x = 0x1.f9cbe2p+3: every one
+///   checked, `math_accuracy --float-trig-fast`), so y is within 2^-51.9 relative (k = 0: y = x
+///   exactly).
+/// - With z = y^2, sin y = y + y z (s3 + z (s5 + z (s7 + z s9))) (truncation 2^-68.7; the sum
+///   2^-53) and cos y - 1 = z (c2 + z (c4 + z (c6 + z c8))) (truncation 2^-65.3; |cos y - 1| <=
+///   2^-9.7), Taylor coefficients rounded once.
+/// - (S, C) = sin, cos of k pi/32 (sin_cos_pi32: hi + lo): sin x = S + ((S (cos y - 1) + C sin
+///   y) + S_lo), cos x = C + ((C (cos y - 1) - S sin y) + C_lo). Relative to the result R,
+///   |S| <= 2 |R| and |C sin y| <= |R| (for sin; the other way round for cos): R is at least
+///   sin(pi/64) unless S = 0 exactly (k = 0 mod 32; for cos, C = 0 at k = 16 mod 32), where R is
+///   sin y times +-1. So: y (2^-51.9), sin y (2^-53), C's rounding, the product, the two inner
+///   sums and the last (2^-53 |R| each): 2^-49.7.
+struct float_sin_cos {
     double sin, cos;
 };
-constexpr sin_cos_double sin_cos_in_double(double x) noexcept {
-    const double ax = x < 0.0 ? -x : x;
-    const reduced<double> r = reduced_for_float(ax);
-    const double s = sin_in_double(r.hi, r.lo), c = cos_in_double(r.hi, r.lo),
-                 sg = (r.q & 2) ? -1.0 : 1.0, sv = sg * ((r.q & 1) ? c : s), cv = sg * ((r.q & 1) ? -s : c);
-    return {x < 0.0 ? -sv : sv, cv};
+[[gnu::always_inline]] constexpr float_sin_cos sin_cos_pi32_in_double(double x) noexcept {
+    using K = trig_coefficients<double>;
+    const double kd = CXFORM_DETAIL_NEAREST_INTEGER(double, x * thirtytwo_over_pi),
+        y = ((x - CXFORM_MUL(kd, pi32_1)) - CXFORM_MUL(kd, pi32_2)) - CXFORM_MUL(kd, pi32_3),
+        z = CXFORM_MUL(y, y),
+        sy = y + CXFORM_MUL(CXFORM_MUL(y, z), K::s3 + CXFORM_MUL(z, K::s5 + CXFORM_MUL(z, K::s7 + CXFORM_MUL(z, K::s9)))),
+        cm = CXFORM_MUL(z, -0.5 + CXFORM_MUL(z, K::c4 + CXFORM_MUL(z, K::c6 + CXFORM_MUL(z, K::c8))));
+    const double(&t)[4] = sin_cos_pi32[static_cast<std::int64_t>(kd) & 63];
+    return {t[0] + ((CXFORM_MUL(t[0], cm) + CXFORM_MUL(t[2], sy)) + t[1]),
+            t[2] + ((CXFORM_MUL(t[2], cm) - CXFORM_MUL(t[0], sy)) + t[3])};
 }
-
-#undef CXFORM_FLOAT_SIN_POLY
-#undef CXFORM_FLOAT_COS_POLY
 
 /// Whether a float x takes the run-time double evaluation above (its results are in the float
 /// normal range: |sin x|, |tan x| >= 2^-13; |cos x| >= 2^-29, as close as a float comes to a
@@ -297,8 +280,8 @@ template <ieee_floating T>
         if (!__builtin_is_constant_evaluated()) return detail::sin_float_int(x);
 #else
         if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
-            const double v = detail::sin_or_cos_in_double(static_cast<double>(x), false);
-            if (detail::float_rounding_decided(v)) return static_cast<float>(v);
+            const detail::float_sin_cos k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
+            if (detail::float_rounding_decided(k.sin)) return static_cast<float>(k.sin);
         }
 #endif
         const double y = detail::sin_impl(static_cast<double>(x));
@@ -320,8 +303,8 @@ template <ieee_floating T>
         if (!__builtin_is_constant_evaluated()) return detail::cos_float_int(x);
 #else
         if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
-            const double v = detail::sin_or_cos_in_double(static_cast<double>(x), true);
-            if (detail::float_rounding_decided(v)) return static_cast<float>(v);
+            const detail::float_sin_cos k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
+            if (detail::float_rounding_decided(k.cos)) return static_cast<float>(k.cos);
         }
 #endif
         const double y = detail::cos_impl(static_cast<double>(x));
@@ -343,8 +326,8 @@ template <ieee_floating T>
         if (!__builtin_is_constant_evaluated()) return detail::tan_float_int(x);
 #else
         if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
-            const detail::sin_cos_double k = detail::sin_cos_in_double(static_cast<double>(x));
-            const double v = k.sin / k.cos;  // within 2^-49.3
+            const detail::float_sin_cos k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
+            const double v = k.sin / k.cos;  // within 2^-48.6
             if (detail::float_rounding_decided(v)) return static_cast<float>(v);
         }
 #endif
@@ -367,7 +350,7 @@ template <ieee_floating T>
         }
 #else
         if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
-            const detail::sin_cos_double k = detail::sin_cos_in_double(static_cast<double>(x));
+            const detail::float_sin_cos k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
             if (detail::float_rounding_decided(k.sin) && detail::float_rounding_decided(k.cos))
                 return {static_cast<float>(k.sin), static_cast<float>(k.cos)};
         }
