@@ -251,12 +251,20 @@ struct float_sin_cos {
             t[2] + ((CXFORM_MUL(t[2], cm) - CXFORM_MUL(t[0], sy)) + t[3])};
 }
 
+/// The largest float <= v (v positive, within float's range), for the bound below.
+constexpr float float_below(double v) noexcept {
+    const float f = static_cast<float>(v);
+    return static_cast<double>(f) <= v ? f : std::bit_cast<float>(std::bit_cast<std::uint32_t>(f) - 1u);
+}
+
 /// Whether a float x takes the run-time double evaluation above (its results are in the float
 /// normal range: |sin x|, |tan x| >= 2^-13; |cos x| >= 2^-29, as close as a float comes to a
 /// multiple of pi/2).
+/// One unsigned comparison on the encoding: |x| in [2^-12, the largest float <= medium_limit].
 constexpr bool float_in_double_range(float x) noexcept {
-    const float ax = x < 0.0f ? -x : x;
-    return ax >= 0x1p-12f && static_cast<double>(ax) <= medium_limit<double>;
+    constexpr std::uint32_t lo = std::bit_cast<std::uint32_t>(0x1p-12f),
+                            hi = std::bit_cast<std::uint32_t>(float_below(medium_limit<double>));
+    return (std::bit_cast<std::uint32_t>(x) & 0x7fffffffu) - lo <= hi - lo;
 }
 
 }  // namespace detail
