@@ -467,7 +467,7 @@ template <ieee_floating T>
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::atan_float_int(x);
 #else
-        if (const float ax = x < 0.0f ? -x : x; !__builtin_is_constant_evaluated() && ax >= 0x1p-12f && ax <= 0x1p24f) {
+        if (!__builtin_is_constant_evaluated() && detail::float_magnitude_within(x, 0x1p-12f, 0x1p24f)) {
             const double v = detail::atan_float_in_double(static_cast<double>(x));
             if (detail::float_rounding_decided(v)) return static_cast<float>(v);
         }
@@ -521,7 +521,7 @@ template <ieee_floating T>
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::asin_float_int(x);
 #else
-        if (const float ax = x < 0.0f ? -x : x; !__builtin_is_constant_evaluated() && ax >= 0x1p-12f && ax < 1.0f) {
+        if (!__builtin_is_constant_evaluated() && detail::float_magnitude_within(x, 0x1p-12f, 0x1.fffffep-1f)) {
             const double v = detail::asin_acos_float_in_double(static_cast<double>(x), false);
             if (detail::float_rounding_decided(v)) return static_cast<float>(v);
         }
@@ -544,7 +544,7 @@ template <ieee_floating T>
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::acos_float_int(x);
 #else
-        if (const float ax = x < 0.0f ? -x : x; !__builtin_is_constant_evaluated() && ax >= 0x1p-12f && ax < 1.0f) {
+        if (!__builtin_is_constant_evaluated() && detail::float_magnitude_within(x, 0x1p-12f, 0x1.fffffep-1f)) {
             const double v = detail::asin_acos_float_in_double(static_cast<double>(x), true);
             if (detail::float_rounding_decided(v)) return static_cast<float>(v);
         }

@@ -260,11 +260,8 @@ constexpr float float_below(double v) noexcept {
 /// Whether a float x takes the run-time double evaluation above (its results are in the float
 /// normal range: |sin x|, |tan x| >= 2^-13; |cos x| >= 2^-29, as close as a float comes to a
 /// multiple of pi/2).
-/// One unsigned comparison on the encoding: |x| in [2^-12, the largest float <= medium_limit].
 constexpr bool float_in_double_range(float x) noexcept {
-    constexpr std::uint32_t lo = std::bit_cast<std::uint32_t>(0x1p-12f),
-                            hi = std::bit_cast<std::uint32_t>(float_below(medium_limit<double>));
-    return (std::bit_cast<std::uint32_t>(x) & 0x7fffffffu) - lo <= hi - lo;
+    return float_magnitude_within(x, 0x1p-12f, float_below(medium_limit<double>));
 }
 
 }  // namespace detail

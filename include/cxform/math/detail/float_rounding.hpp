@@ -10,6 +10,14 @@
 
 namespace cxform::detail {
 
+/// lo <= |x| <= hi for a float x and positive finite lo <= hi, as one unsigned comparison on the
+/// encoding (false for NaN): the range tests of the float functions' run-time fast paths, where a
+/// select for |x| and two comparisons would cost more than the test is worth.
+constexpr bool float_magnitude_within(float x, float lo, float hi) noexcept {
+    const std::uint32_t l = __builtin_bit_cast(std::uint32_t, lo);
+    return (__builtin_bit_cast(std::uint32_t, x) & 0x7fffffffu) - l <= __builtin_bit_cast(std::uint32_t, hi) - l;
+}
+
 /// A float input (bits) whose double evaluation rounds to the wrong float, and the correctly
 /// rounded result (bits). Each function's list comes from bench/math/exhaustive_float.sh, which
 /// checks all 2^32 inputs against glibc and MPFR (docs/math.md); the result is MPFR's.
