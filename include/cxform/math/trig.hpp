@@ -244,8 +244,10 @@ struct float_sin_cos {
     const double kd = CXFORM_DETAIL_NEAREST_INTEGER(double, x * thirtytwo_over_pi),
         y = ((x - CXFORM_MUL(kd, pi32_1)) - CXFORM_MUL(kd, pi32_2)) - CXFORM_MUL(kd, pi32_3),
         z = CXFORM_MUL(y, y),
-        sy = y + CXFORM_MUL(CXFORM_MUL(y, z), K::s3 + CXFORM_MUL(z, K::s5 + CXFORM_MUL(z, K::s7 + CXFORM_MUL(z, K::s9)))),
-        cm = CXFORM_MUL(z, -0.5 + CXFORM_MUL(z, K::c4 + CXFORM_MUL(z, K::c6 + CXFORM_MUL(z, K::c8))));
+        sy = y + CXFORM_MUL(CXFORM_MUL(y, z), K::s3 + CXFORM_MUL(z, K::s5 + CXFORM_MUL(
+                                                   z, K::s7 + CXFORM_MUL(z, K::s9)))),
+        cm = CXFORM_MUL(z, -0.5 + CXFORM_MUL(z, K::c4 + CXFORM_MUL(
+                                                    z, K::c6 + CXFORM_MUL(z, K::c8))));
     const double(&t)[4] = sin_cos_pi32[static_cast<std::int64_t>(kd) & 63];
     return {t[0] + ((CXFORM_MUL(t[0], cm) + CXFORM_MUL(t[2], sy)) + t[1]),
             t[2] + ((CXFORM_MUL(t[2], cm) - CXFORM_MUL(t[0], sy)) + t[3])};
@@ -254,7 +256,8 @@ struct float_sin_cos {
 /// The largest float <= v (v positive, within float's range), for the bound below.
 constexpr float float_below(double v) noexcept {
     const float f = static_cast<float>(v);
-    return static_cast<double>(f) <= v ? f : std::bit_cast<float>(std::bit_cast<std::uint32_t>(f) - 1u);
+    return static_cast<double>(f) <= v ? f
+                                       : std::bit_cast<float>(std::bit_cast<std::uint32_t>(f) - 1u);
 }
 
 /// Whether a float x takes the run-time double evaluation above (its results are in the float

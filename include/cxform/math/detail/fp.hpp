@@ -67,13 +67,15 @@ template <class T>
 }  // namespace cxform::detail
 
 // Where double's fused multiply-add is one instruction (GCC's __FP_FAST_FMA; x86 built with FMA,
-// e.g. -march=haswell or -march=x86-64-v3; AArch64), run-time code forms the exact error of a
-// double product with it instead of Dekker's splits (2 instructions instead of 17). Both give
-// the exact error (within two_prod's precondition), so every value, hence every bit, is the
-// same; constant evaluation keeps the splits. CXFORM_DETAIL_FAST_FMA=0 keeps them at run time
-// too (tests/math_fma builds both ways and compares).
+// e.g. -march=haswell or -march=x86-64-v3; AArch64; RISC-V with D), run-time code forms the
+// exact error of a double product with it instead of Dekker's splits (2 instructions instead of
+// 17). Both give the exact error (within two_prod's precondition), so every value, hence every
+// bit, is the same; constant evaluation keeps the splits (tests/math_fma compares the two).
+// CXFORM_DETAIL_FAST_FMA=0 keeps the splits at run time too.
 #ifndef CXFORM_DETAIL_FAST_FMA
-#  if defined(__FP_FAST_FMA) || defined(__FMA__) || (defined(__aarch64__) && defined(__ARM_FEATURE_FMA))
+#  if defined(__FP_FAST_FMA) || defined(__FMA__) ||                  \
+      (defined(__aarch64__) && defined(__ARM_FEATURE_FMA)) ||        \
+      (defined(__riscv_flen) && __riscv_flen >= 64)
 #    define CXFORM_DETAIL_FAST_FMA 1
 #  else
 #    define CXFORM_DETAIL_FAST_FMA 0
@@ -116,7 +118,8 @@ template <class T>
     const T bh = tb - (tb - b), bl = b - bh;
     const T p = CXFORM_MUL(a, b);
     // One return statement either way: no constexpr step more for Clang.
-    return {p, std::is_same_v<T, double> && CXFORM_DETAIL_FAST_FMA && !__builtin_is_constant_evaluated()
+    return {p, std::is_same_v<T, double> && CXFORM_DETAIL_FAST_FMA &&
+                       !__builtin_is_constant_evaluated()
                    ? fused_product_error(a, b, p)
                    : ((CXFORM_MUL(ah, bh) - p) + CXFORM_MUL(ah, bl) + CXFORM_MUL(al, bh)) +
                          CXFORM_MUL(al, bl)};
