@@ -221,6 +221,26 @@ static_assert(integer_path_agrees(0.5f) && integer_path_agrees(-3.0f) && integer
 static_assert(integer_path_agrees(0x1.921fb6p+0f) && integer_path_agrees(-0x1.33333p+13f));
 static_assert(integer_path_agrees(0x1p-10f) && integer_path_agrees(1e30f) && integer_path_agrees(-45.0f));
 
+// The float fast paths' range test on the encoding (float_rounding.hpp): the bounds themselves
+// are in, the floats next to them and NaN, infinities and zeros are out, for either sign.
+constexpr bool magnitude_within(float x) {
+    return cxform::detail::float_magnitude_within(x, 0x1p-12f, 0x1.fffffep-1f);
+}
+static_assert(magnitude_within(0x1p-12f) && magnitude_within(-0x1p-12f) && magnitude_within(0.5f) &&
+              magnitude_within(0x1.fffffep-1f) && magnitude_within(-0x1.fffffep-1f));
+static_assert(!magnitude_within(0x1.fffffep-13f) && !magnitude_within(-0x1.fffffep-13f) &&
+              !magnitude_within(1.0f) && !magnitude_within(-1.0f) && !magnitude_within(0.0f) &&
+              !magnitude_within(-0.0f) && !magnitude_within(std::numeric_limits<float>::infinity()) &&
+              !magnitude_within(-std::numeric_limits<float>::infinity()) &&
+              !magnitude_within(std::numeric_limits<float>::quiet_NaN()) &&
+              !magnitude_within(-std::numeric_limits<float>::quiet_NaN()));
+// sin, cos and tan's range ends at the largest float <= medium_limit<double>.
+constexpr float trig_fast_end = cxform::detail::float_below(cxform::detail::medium_limit<double>);
+static_assert(static_cast<double>(trig_fast_end) <= cxform::detail::medium_limit<double> &&
+              cxform::detail::float_in_double_range(trig_fast_end) &&
+              !cxform::detail::float_in_double_range(
+                  __builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, trig_fast_end) + 1u)));
+
 // The cost proof: 40,000 sines in ONE constant expression within Clang's default
 // -fconstexpr-steps (1,048,576): about 25.5 steps per sine, loop included (docs/math.md).
 constexpr std::size_t table_size = 40000;
