@@ -83,19 +83,21 @@ template <class T>
 #endif
 
 /// a * b - p for doubles a, b and p = a * b rounded, exactly (two_prod's precondition): the fused
-/// multiply-add at run time where it is an instruction, else `splits` (the same value by exact
-/// split products). A macro, so that the constant evaluator meets only `splits`.
+/// multiply-add (fused_product_error) at run time where it is an instruction, else `splits` (the
+/// same value by exact split products). A macro, so that the constant evaluator meets only
+/// `splits`.
 #if CXFORM_DETAIL_FAST_FMA
-#  define CXFORM_DETAIL_PRODUCT_ERROR(a, b, p, splits) \
-      (__builtin_is_constant_evaluated() ? (splits) : __builtin_fma((a), (b), -(p)))
+#  define CXFORM_DETAIL_PRODUCT_ERROR(a, b, p, splits)                                     \
+      (__builtin_is_constant_evaluated() ? (splits)                                          \
+                                         : ::cxform::detail::fused_product_error((a), (b), (p)))
 #else
 #  define CXFORM_DETAIL_PRODUCT_ERROR(a, b, p, splits) (splits)
 #endif
 
 namespace cxform::detail {
 
-/// a * b - p by the fused multiply-add, for two_prod<double> at run time (never called for other
-/// types: it returns 0 for them).
+/// a * b - p by the fused multiply-add, for double at run time (two_prod and
+/// CXFORM_DETAIL_PRODUCT_ERROR; never called for other types: it returns 0 for them).
 template <class T>
 [[nodiscard]] constexpr T fused_product_error(T a, T b, T p) noexcept {
     if constexpr (std::is_same_v<T, double>) {
