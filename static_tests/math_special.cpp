@@ -235,8 +235,10 @@ static_assert(!magnitude_within(0x1.fffffep-13f) && !magnitude_within(-0x1.fffff
               !magnitude_within(std::numeric_limits<float>::quiet_NaN()) &&
               !magnitude_within(-std::numeric_limits<float>::quiet_NaN()));
 // sin, cos and tan's range ends at the largest float <= medium_limit<double>.
-constexpr float trig_fast_end = cxform::detail::float_below(cxform::detail::medium_limit<double>);
+constexpr float trig_fast_end = cxform::detail::float_trig_fast_end;
 static_assert(static_cast<double>(trig_fast_end) <= cxform::detail::medium_limit<double> &&
+              static_cast<double>(__builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, trig_fast_end) + 1u)) >
+                  cxform::detail::medium_limit<double> &&
               cxform::detail::float_in_double_range(trig_fast_end) &&
               !cxform::detail::float_in_double_range(
                   __builtin_bit_cast(float, __builtin_bit_cast(std::uint32_t, trig_fast_end) + 1u)));

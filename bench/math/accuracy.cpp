@@ -652,7 +652,7 @@ int float_trig_fast(long n) {
     for (long i = 0; i < n; ++i) {
         const float xf = std::bit_cast<float>(lo + static_cast<std::uint32_t>(g() % (hi - lo)));
         const double x = (i & 1) ? -static_cast<double>(xf) : static_cast<double>(xf);
-        const float_sin_cos k = sin_cos_pi32_in_double(x);
+        const cxform::sincos_result<double> k = sin_cos_pi32_in_double(x);
         const double got[3] = {k.sin, k.cos, k.sin / k.cos};
         for (int f = 0; f < 3; ++f) {
             mpfr_set_d(t, x, MPFR_RNDN);

@@ -236,10 +236,7 @@ inline constexpr std::array<float_correction, 0> tan_float_corrections{};
 ///   sin(pi/64) unless S = 0 exactly (k = 0 mod 32; for cos, C = 0 at k = 16 mod 32), where R is
 ///   sin y times +-1. So: y (2^-51.9), sin y (2^-53), C's rounding, the product, the two inner
 ///   sums and the last (2^-53 |R| each): 2^-49.7.
-struct float_sin_cos {
-    double sin, cos;
-};
-[[gnu::always_inline]] constexpr float_sin_cos sin_cos_pi32_in_double(double x) noexcept {
+[[gnu::always_inline]] constexpr sincos_result<double> sin_cos_pi32_in_double(double x) noexcept {
     using K = trig_coefficients<double>;
     const double kd = CXFORM_DETAIL_NEAREST_INTEGER(double, x * thirtytwo_over_pi),
         y = ((x - CXFORM_MUL(kd, pi32_1)) - CXFORM_MUL(kd, pi32_2)) - CXFORM_MUL(kd, pi32_3),
@@ -259,12 +256,15 @@ constexpr float float_below(double v) noexcept {
     return static_cast<double>(f) <= v ? f
                                        : std::bit_cast<float>(std::bit_cast<std::uint32_t>(f) - 1u);
 }
+/// The largest |x| the float run-time path of sin, cos and tan takes: a constant, so that the
+/// range test below is one comparison at every optimisation level.
+inline constexpr float float_trig_fast_end = float_below(medium_limit<double>);
 
 /// Whether a float x takes the run-time double evaluation above (its results are in the float
 /// normal range: |sin x|, |tan x| >= 2^-13; |cos x| >= 2^-29, as close as a float comes to a
 /// multiple of pi/2).
 constexpr bool float_in_double_range(float x) noexcept {
-    return float_magnitude_within(x, 0x1p-12f, float_below(medium_limit<double>));
+    return float_magnitude_within(x, 0x1p-12f, float_trig_fast_end);
 }
 
 }  // namespace detail
@@ -288,7 +288,7 @@ template <ieee_floating T>
         if (!__builtin_is_constant_evaluated()) return detail::sin_float_int(x);
 #else
         if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
-            const detail::float_sin_cos k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
+            const sincos_result<double> k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
             if (detail::float_rounding_decided(k.sin)) return static_cast<float>(k.sin);
         }
 #endif
@@ -311,7 +311,7 @@ template <ieee_floating T>
         if (!__builtin_is_constant_evaluated()) return detail::cos_float_int(x);
 #else
         if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
-            const detail::float_sin_cos k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
+            const sincos_result<double> k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
             if (detail::float_rounding_decided(k.cos)) return static_cast<float>(k.cos);
         }
 #endif
@@ -334,7 +334,7 @@ template <ieee_floating T>
         if (!__builtin_is_constant_evaluated()) return detail::tan_float_int(x);
 #else
         if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
-            const detail::float_sin_cos k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
+            const sincos_result<double> k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
             const double v = k.sin / k.cos;  // within 2^-48.6
             if (detail::float_rounding_decided(v)) return static_cast<float>(v);
         }
@@ -358,7 +358,7 @@ template <ieee_floating T>
         }
 #else
         if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
-            const detail::float_sin_cos k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
+            const sincos_result<double> k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
             if (detail::float_rounding_decided(k.sin) && detail::float_rounding_decided(k.cos))
                 return {static_cast<float>(k.sin), static_cast<float>(k.cos)};
         }
