@@ -114,6 +114,19 @@ function(cxform_add_compile_fail_test file)
     set_tests_properties("fail.${stem}" PROPERTIES LABELS "compile-fail")
 endfunction()
 
+# cxform_add_flags_in_force_test(<test> <target> <label> <flag>...)
+# The CTest test <test> (label <label>) proving from compile_commands.json that every <flag> is on
+# the compile lines of <target>'s objects, unoverridden (cmake/check_compile_commands.cmake): a
+# test that names a flag must be built with it.
+function(cxform_add_flags_in_force_test test target label)
+    set(flags ${ARGN})
+    add_test(NAME ${test}
+        COMMAND "${CMAKE_COMMAND}" "-DDB=${PROJECT_BINARY_DIR}/compile_commands.json"
+                "-DOUTPUT=CMakeFiles/${target}\\.dir/" "-DFLAGS=${flags}"
+                -P "${PROJECT_SOURCE_DIR}/cmake/check_compile_commands.cmake")
+    set_tests_properties(${test} PROPERTIES LABELS "${label}")
+endfunction()
+
 # Is the C++ library libc++? (Debian's Catch2 library is built for libstdc++ and does not link
 # with it; nor does the host's with a cross compiler.)
 include(CheckCXXSourceCompiles)

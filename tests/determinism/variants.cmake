@@ -52,11 +52,7 @@ function(cxform_add_determinism_program target test source define flags_text)
     set_tests_properties(${test} PROPERTIES LABELS "runtime;determinism")
     separate_arguments(flags UNIX_COMMAND "${flags_text}")
     list(FILTER flags EXCLUDE REGEX "^-Xclang$")
-    add_test(NAME ${test}.flags_in_force
-        COMMAND "${CMAKE_COMMAND}" "-DDB=${PROJECT_BINARY_DIR}/compile_commands.json"
-                "-DOUTPUT=CMakeFiles/${target}\\.dir/" "-DFLAGS=${flags}"
-                -P "${PROJECT_SOURCE_DIR}/cmake/check_compile_commands.cmake")
-    set_tests_properties(${test}.flags_in_force PROPERTIES LABELS "determinism")
+    cxform_add_flags_in_force_test(${test}.flags_in_force ${target} determinism ${flags})
 endfunction()
 
 # cxform_add_determinism_variants(<prefix> <source> <define>): one program (above) per variant,

@@ -22,9 +22,6 @@ set_tests_properties(runtime.math_fma PROPERTIES LABELS "runtime" SKIP_RETURN_CO
 if(cxform_fma_flags)
     # After the build type's flags, so it is in force (checked below).
     target_compile_options(cxform_math_fma PRIVATE ${cxform_fma_flags})
-    add_test(NAME runtime.math_fma.flags_in_force
-        COMMAND "${CMAKE_COMMAND}" "-DDB=${PROJECT_BINARY_DIR}/compile_commands.json"
-                "-DOUTPUT=CMakeFiles/cxform_math_fma\\.dir/" "-DFLAGS=${cxform_fma_flags}"
-                -P "${PROJECT_SOURCE_DIR}/cmake/check_compile_commands.cmake")
-    set_tests_properties(runtime.math_fma.flags_in_force PROPERTIES LABELS "runtime")
+    cxform_add_flags_in_force_test(runtime.math_fma.flags_in_force cxform_math_fma runtime
+                                   ${cxform_fma_flags})
 endif()
