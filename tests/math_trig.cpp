@@ -10,6 +10,7 @@
 
 #include "../static_tests/data/math_reference.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -18,6 +19,8 @@
 #include <limits>
 #include <random>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 using cxform_test::opaque;
 
@@ -104,6 +107,129 @@ TEMPLATE_TEST_CASE("math: random sampling, sanity against the C library", "[math
         CHECK(cxform::ulp_distance(cxform::atan(x), std::atan(x)) <= 1);
     }
 }
+
+#if !CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
+namespace {
+
+// Floats for the float fast paths: uniform over the encodings of [lo, hi] with either sign, the
+// floats nearest the points `near` (each with its neighbours), and any encoding at all.
+std::vector<float> fast_path_inputs(float lo, float hi, const std::vector<double>& near) {
+    auto rng = cxform_test::make_rng(20261221);
+    const auto a = std::bit_cast<std::uint32_t>(lo), b = std::bit_cast<std::uint32_t>(hi);
+    std::vector<float> in;
+    for (int i = 0; i < 20000; ++i) {
+        const float x = std::bit_cast<float>(a + static_cast<std::uint32_t>(rng() % (b - a + 1)));
+        in.push_back(i % 2 ? -x : x);
+    }
+    for (const double v : near)
+        for (float x = std::nextafter(std::nextafter(static_cast<float>(v), 0.0f), 0.0f), i = 0; i < 5; ++i) {
+            in.push_back(cxform_test::opaque(x));
+            x = std::nextafter(x, 2 * x);
+        }
+    for (int i = 0; i < 2000; ++i) in.push_back(std::bit_cast<float>(static_cast<std::uint32_t>(rng())));
+    return in;
+}
+
+template <class T>
+std::uint32_t bits_of(T v) {
+    return std::bit_cast<std::uint32_t>(v);
+}
+
+// Every input's float from `fast` (a fast path, separate or fused) against the double path's
+// (`accurate`); `kernel` (x -> double) is the fast path's unrounded value, whose rounding test
+// must decide almost every input in `lo`..`hi` (else the comparison would test the fallback).
+template <class Fast, class Accurate, class Kernel>
+void check_fast_path(const char* what, const std::vector<float>& in, float lo, float hi, Fast fast,
+                     Accurate accurate, Kernel kernel) {
+    INFO(what);
+    long differ = 0, in_range = 0, decided = 0;
+    for (const float x : in) {
+        const float want = accurate(x), got = fast(x);
+        if (bits_of(got) != bits_of(want) && !(std::isnan(got) && std::isnan(want))) {
+            if (++differ <= 5) UNSCOPED_INFO("x = " << double(x) << ": " << double(got) << " vs " << double(want));
+        }
+        if (std::fabs(x) >= lo && std::fabs(x) <= hi) {
+            ++in_range;
+            decided += cxform::detail::float_rounding_decided(kernel(x));
+        }
+    }
+    CHECK(differ == 0);
+    CHECK(decided >= in_range - in_range / 1000);
+    CHECK(in_range > 10000);
+}
+
+}  // namespace
+
+TEST_CASE("math: float fast paths, separate and fused, give the double path's floats", "[math]") {
+    // The fast paths (math/trig.hpp, math/inverse_trig.hpp) are written once for separate
+    // products and once fused (madd): the fused one runs here through the C library's fma (the
+    // same values as the instruction), and as the FMA clone the public functions call where the
+    // CPU has FMA (CXFORM_DETAIL_FMA_DISPATCH). Reference: the double path, rounded and corrected
+    // (correctly rounded; tests/math_mpfr checks it against MPFR). Inputs near multiples of pi/32
+    // (the trig reduction's worst) and near (k + 1/2)/256 and its reciprocal (where the atan
+    // reduction's row changes).
+    using namespace cxform::detail;
+    std::vector<double> pi32, half256;
+    for (double k = 1; k < 0x1p24; k = k * 1.37 + 1) pi32.push_back(k * 0x1.921fb54442d18p-4);
+    for (int k = 0; k < 256; ++k) {
+        half256.push_back((k + 0.5) / 256);
+        half256.push_back(256 / (k + 0.5));
+    }
+    const float trig_hi = float_trig_fast_end, inv_hi = 0x1.fffffep-1f;
+    const auto trig_in = fast_path_inputs(0x1p-12f, trig_hi, pi32),
+               atan_in = fast_path_inputs(0x1p-12f, 0x1p24f, half256),
+               asin_in = fast_path_inputs(0x1p-12f, inv_hi, half256);
+#define CXFORM_TEST_FAST(fn, in, lo, hi, kernel_sep, kernel_fused)                                       \
+    check_fast_path(#fn " separate", in, lo, hi, [](float x) { return fn##_float_fast<false>(x); },       \
+                    [](float x) { return fn##_float_accurate(x); }, [](float x) { return kernel_sep; });  \
+    check_fast_path(#fn " fused", in, lo, hi, [](float x) { return fn##_float_fast<true>(x); },           \
+                    [](float x) { return fn##_float_accurate(x); }, [](float x) { return kernel_fused; }); \
+    check_fast_path(#fn " public", in, lo, hi, [](float x) { return cxform::fn(x); },                   \
+                    [](float x) { return fn##_float_accurate(x); }, [](float x) { return kernel_sep; })
+    CXFORM_TEST_FAST(sin, trig_in, 0x1p-12f, trig_hi, sin_cos_pi32_in_double<false>(x).sin,
+                     sin_cos_pi32_in_double<true>(x).sin);
+    CXFORM_TEST_FAST(cos, trig_in, 0x1p-12f, trig_hi, sin_cos_pi32_in_double<false>(x).cos,
+                     sin_cos_pi32_in_double<true>(x).cos);
+    CXFORM_TEST_FAST(tan, trig_in, 0x1p-12f, trig_hi,
+                     sin_cos_pi32_in_double<false>(x).sin / sin_cos_pi32_in_double<false>(x).cos,
+                     sin_cos_pi32_in_double<true>(x).sin / sin_cos_pi32_in_double<true>(x).cos);
+    CXFORM_TEST_FAST(atan, atan_in, 0x1p-12f, 0x1p24f, atan_float_in_double<false>(x),
+                     atan_float_in_double<true>(x));
+    CXFORM_TEST_FAST(asin, asin_in, 0x1p-12f, inv_hi, asin_acos_float_in_double<false>(x, false),
+                     asin_acos_float_in_double<true>(x, false));
+    CXFORM_TEST_FAST(acos, asin_in, 0x1p-12f, inv_hi, asin_acos_float_in_double<false>(x, true),
+                     asin_acos_float_in_double<true>(x, true));
+#undef CXFORM_TEST_FAST
+    // sincos: both halves; atan2: each float of atan_in over 1 and over a random float.
+    const auto sincos_bits = [](cxform::sincos_result<float> r) {
+        return (std::uint64_t{bits_of(r.sin)} << 32) | bits_of(r.cos);
+    };
+    long differ = 0;
+    auto rng = cxform_test::make_rng(7);
+    for (const float x : trig_in) {
+        const auto want = sincos_bits(sincos_float_accurate(x));
+        differ += sincos_bits(sincos_float_fast<false>(x)) != want;
+        differ += sincos_bits(sincos_float_fast<true>(x)) != want;
+        differ += sincos_bits(cxform::sincos(x)) != want;
+    }
+    for (const float x : atan_in) {
+        const float y = std::bit_cast<float>(static_cast<std::uint32_t>(rng()) & 0x7fffffffu) *
+                        (x < 0 ? -1.0f : 1.0f);
+        for (const auto& [n, d] : {std::pair{x, 1.0f}, std::pair{1.0f, x}, std::pair{y, x}}) {
+            const float want = atan2_float(n, d);
+            const auto same = [&](float got) { return bits_of(got) == bits_of(want) || (std::isnan(got) && std::isnan(want)); };
+            differ += !same(atan2_float_fast<false>(n, d)) + !same(atan2_float_fast<true>(n, d)) +
+                      !same(cxform::atan2(n, d));
+        }
+    }
+    CHECK(differ == 0);
+    // Where the dispatch exists and the CPU has FMA, the public calls above ran the FMA clones.
+#if defined(__x86_64__) && !CXFORM_DETAIL_FAST_FMA && !defined(CXFORM_NO_FMA_DISPATCH)
+    STATIC_REQUIRE(CXFORM_DETAIL_FMA_DISPATCH == 1);
+    WARN("FMA clones " << (CXFORM_DETAIL_CPU_HAS_FMA() ? "ran" : "not run: this CPU has no FMA"));
+#endif
+}
+#endif
 
 // At run time cxform::sqrt is the square-root instruction where the target has one
 // (math/sqrt.hpp), so the software path would otherwise run only in constant evaluation: its

@@ -15,8 +15,11 @@
 //   math_accuracy --trig-fast-error <n>     double sin/cos/tan: the fast path's and the accurate
 //                                           path's errors against MPFR, and the fallback rate
 //   math_accuracy --atan-fast-error <n>     the same for double atan, atan2, asin and acos
-//   math_accuracy --float-trig-fast <n>     float sin/cos/tan's run-time fast path: its reduction
-//                                           over every float, n random floats against MPFR
+//   math_accuracy --float-trig-fast <n>     float sin/cos/tan's run-time fast path, separate and
+//                                           fused: its reduction over every float, n random floats
+//                                           against MPFR
+//   math_accuracy --float-inverse-fast <n>  float atan/atan2/asin/acos's fast paths, separate and
+//                                           fused: n random inputs each against MPFR
 //   math_accuracy --double-cr-unit deg|turn <n>  double sin/cos/tan of degrees or turns: 4n
 //                                           inputs of four kinds against MPFR's sinu/cosu/tanu
 //   math_accuracy --double-cr <fn> <dir> <n>  double: a hard-to-round list (dir/<fn>.wc) and n
@@ -627,24 +630,28 @@ int trig_fast_error(long n) {
                    worst[2] < tan_fast_bound / 2 && worst_wide < 0x1p-182 ? 0 : 1;
 }
 
-// The float fast path of sin, cos, tan (trig.hpp, sin_cos_pi32_in_double): every float x in
-// [2^-12, medium_limit] reduced (x = k pi/32 + y), with the smallest |y| where k != 0 (where the
-// proved reduction error, 2^-89.4 absolute, matters most), and n random floats of that range
-// (uniform over the encodings) against MPFR: the largest relative errors of sin, cos and tan
-// (bounds 2^-49.7 and 2^-48.6). Exit status 0 only if they hold and no |y| is below 2^-36.
+// The float fast path of sin, cos, tan (trig.hpp, sin_cos_pi32_in_double), separate and fused:
+// every float x in [2^-12, medium_limit] reduced both ways (x = k pi/32 + y), with the smallest
+// |y| where k != 0 (where the reduction's absolute error matters most), and n random floats of
+// that range (uniform over the encodings) against MPFR: the largest relative errors of sin, cos
+// and tan, each way (bounds 2^-49.7 and 2^-48.6; the fused evaluation through the C library's
+// fma, the instruction's values). Exit status 0 only if they hold and no |y| is below 2^-36.
 int float_trig_fast(long n) {
     using namespace cxform::detail;
-    double min_y = 1;
-    float min_at = 0;
+    double min_y[2] = {1, 1};
+    float min_at[2] = {};
     for (std::uint32_t b = std::bit_cast<std::uint32_t>(0x1p-12f);; ++b) {
         const double x = static_cast<double>(std::bit_cast<float>(b));
         if (!(x <= medium_limit<double>)) break;
         const double kd = CXFORM_DETAIL_NEAREST_INTEGER(double, x * thirtytwo_over_pi),
-                     y = std::fabs(((x - kd * pi32_1) - kd * pi32_2) - kd * pi32_3);
-        if (kd >= 0.5 && y < min_y) min_y = y, min_at = static_cast<float>(x);
+                     y = std::fabs(((x - kd * pi32_1) - kd * pi32_2) - kd * pi32_3),
+                     kf = std::fma(x, thirtytwo_over_pi, round_magic<double>) - round_magic<double>,
+                     yf = std::fabs(std::fma(-kf, pi32_fused_1, x) - kf * pi32_fused_2);
+        if (kd >= 0.5 && y < min_y[0]) min_y[0] = y, min_at[0] = static_cast<float>(x);
+        if (kf >= 0.5 && yf < min_y[1]) min_y[1] = yf, min_at[1] = static_cast<float>(x);
     }
     std::mt19937_64 g(20261221);
-    double worst[3] = {};
+    double worst[2][3] = {};
     mpfr_t e, t;
     mpfr_inits2(200, e, t, static_cast<mpfr_ptr>(nullptr));
     const std::uint32_t lo = std::bit_cast<std::uint32_t>(0x1p-12f),
@@ -652,26 +659,86 @@ int float_trig_fast(long n) {
     for (long i = 0; i < n; ++i) {
         const float xf = std::bit_cast<float>(lo + static_cast<std::uint32_t>(g() % (hi - lo)));
         const double x = (i & 1) ? -static_cast<double>(xf) : static_cast<double>(xf);
-        const cxform::sincos_result<double> k = sin_cos_pi32_in_double(x);
-        const double got[3] = {k.sin, k.cos, k.sin / k.cos};
-        for (int f = 0; f < 3; ++f) {
-            mpfr_set_d(t, x, MPFR_RNDN);
-            if (f == 0) mpfr_sin(e, t, MPFR_RNDN);
-            if (f == 1) mpfr_cos(e, t, MPFR_RNDN);
-            if (f == 2) mpfr_tan(e, t, MPFR_RNDN);
-            mpfr_set_d(t, got[f], MPFR_RNDN);
-            mpfr_sub(t, t, e, MPFR_RNDN);
-            mpfr_div(t, t, e, MPFR_RNDN);
-            worst[f] = std::max(worst[f], std::fabs(mpfr_get_d(t, MPFR_RNDN)));
+        for (int fused = 0; fused < 2; ++fused) {
+            const cxform::sincos_result<double> k =
+                fused ? sin_cos_pi32_in_double<true>(x) : sin_cos_pi32_in_double<false>(x);
+            const double got[3] = {k.sin, k.cos, k.sin / k.cos};
+            for (int f = 0; f < 3; ++f) {
+                mpfr_set_d(t, x, MPFR_RNDN);
+                if (f == 0) mpfr_sin(e, t, MPFR_RNDN);
+                if (f == 1) mpfr_cos(e, t, MPFR_RNDN);
+                if (f == 2) mpfr_tan(e, t, MPFR_RNDN);
+                worst[fused][f] = std::max(worst[fused][f], relative_error(dd<double>{got[f], 0.0}, e, t));
+            }
         }
     }
     mpfr_clears(e, t, static_cast<mpfr_ptr>(nullptr));
-    std::printf("float sin/cos/tan fast path: smallest reduced |y| (k != 0) over every float 2^%.2f at %a; "
-                "%ld random floats: max relative error sin 2^%.2f, cos 2^%.2f (bound 2^-49.7), tan 2^%.2f "
-                "(bound 2^-48.6)\n", std::log2(min_y), static_cast<double>(min_at), n, std::log2(worst[0]),
-                std::log2(worst[1]), std::log2(worst[2]));
-    return min_y >= 0x1p-36 && worst[0] < std::exp2(-49.7) && worst[1] < std::exp2(-49.7) &&
-                   worst[2] < std::exp2(-48.6) ? 0 : 1;
+    bool ok = true;
+    for (int fused = 0; fused < 2; ++fused) {
+        std::printf("float sin/cos/tan fast path, %s: smallest reduced |y| (k != 0) over every float 2^%.2f at %a; "
+                    "%ld random floats: max relative error sin 2^%.2f, cos 2^%.2f (bound 2^-49.7), tan 2^%.2f "
+                    "(bound 2^-48.6)\n", fused ? "fused" : "separate", std::log2(min_y[fused]),
+                    static_cast<double>(min_at[fused]), n, std::log2(worst[fused][0]), std::log2(worst[fused][1]),
+                    std::log2(worst[fused][2]));
+        ok = ok && min_y[fused] >= 0x1p-36 && worst[fused][0] < std::exp2(-49.7) &&
+             worst[fused][1] < std::exp2(-49.7) && worst[fused][2] < std::exp2(-48.6);
+    }
+    return ok ? 0 : 1;
+}
+
+// The float fast paths of atan, atan2, asin and acos (inverse_trig.hpp), separate and fused: n
+// random inputs of each range (uniform over the encodings; atan2: x uniform, y/x of random
+// magnitude in [2^-30, 2^30]) against MPFR, the largest relative errors each way (bounds: atan
+// 2^-49.8, atan2 2^-49.6, asin and acos 2^-50.3). Exit status 0 only if they hold.
+int float_inverse_fast(long n) {
+    using namespace cxform::detail;
+    std::mt19937_64 g(20261222);
+    double worst[2][4] = {};
+    mpfr_t e, t, u;
+    mpfr_inits2(200, e, t, u, static_cast<mpfr_ptr>(nullptr));
+    const auto uniform = [&](float lo, float hi) {
+        const std::uint32_t a = std::bit_cast<std::uint32_t>(lo), b = std::bit_cast<std::uint32_t>(hi);
+        const float x = std::bit_cast<float>(a + static_cast<std::uint32_t>(g() % (b - a + 1)));
+        return (g() & 1) ? -x : x;
+    };
+    for (long i = 0; i < n; ++i) {
+        const float xa = uniform(0x1p-12f, 0x1p24f), xs = uniform(0x1p-12f, 0x1.fffffep-1f),
+                    x2 = uniform(0x1p-60f, 0x1p60f),
+                    y2 = static_cast<float>(x2 * std::ldexp(1.0 + static_cast<double>(g() % 1000) / 1000,
+                                                            static_cast<int>(g() % 61) - 30) * ((g() & 1) ? -1 : 1));
+        for (int fused = 0; fused < 2; ++fused) {
+            const double got[4] = {fused ? atan_float_in_double<true>(xa) : atan_float_in_double<false>(xa),
+                                   fused ? atan2_float_in_double<true>(y2, x2) : atan2_float_in_double<false>(y2, x2),
+                                   fused ? asin_acos_float_in_double<true>(xs, false)
+                                         : asin_acos_float_in_double<false>(xs, false),
+                                   fused ? asin_acos_float_in_double<true>(xs, true)
+                                         : asin_acos_float_in_double<false>(xs, true)};
+            mpfr_set_flt(t, xa, MPFR_RNDN);
+            mpfr_atan(e, t, MPFR_RNDN);
+            worst[fused][0] = std::max(worst[fused][0], relative_error(dd<double>{got[0], 0.0}, e, t));
+            mpfr_set_flt(t, y2, MPFR_RNDN);
+            mpfr_set_flt(u, x2, MPFR_RNDN);
+            mpfr_atan2(e, t, u, MPFR_RNDN);
+            worst[fused][1] = std::max(worst[fused][1], relative_error(dd<double>{got[1], 0.0}, e, t));
+            mpfr_set_flt(t, xs, MPFR_RNDN);
+            mpfr_asin(e, t, MPFR_RNDN);
+            worst[fused][2] = std::max(worst[fused][2], relative_error(dd<double>{got[2], 0.0}, e, t));
+            mpfr_set_flt(t, xs, MPFR_RNDN);
+            mpfr_acos(e, t, MPFR_RNDN);
+            worst[fused][3] = std::max(worst[fused][3], relative_error(dd<double>{got[3], 0.0}, e, t));
+        }
+    }
+    mpfr_clears(e, t, u, static_cast<mpfr_ptr>(nullptr));
+    bool ok = true;
+    for (int fused = 0; fused < 2; ++fused) {
+        std::printf("float atan/atan2/asin/acos fast paths, %s, %ld random inputs each: max relative error atan "
+                    "2^%.2f (bound 2^-49.8), atan2 2^%.2f (bound 2^-49.6), asin 2^%.2f, acos 2^%.2f (bound 2^-50.3)\n",
+                    fused ? "fused" : "separate", n, std::log2(worst[fused][0]), std::log2(worst[fused][1]),
+                    std::log2(worst[fused][2]), std::log2(worst[fused][3]));
+        ok = ok && worst[fused][0] < std::exp2(-49.8) && worst[fused][1] < std::exp2(-49.6) &&
+             worst[fused][2] < std::exp2(-50.3) && worst[fused][3] < std::exp2(-50.3);
+    }
+    return ok ? 0 : 1;
 }
 
 // Double correct rounding, measured (issue 13's proof for double): every input of the public
@@ -800,6 +867,7 @@ int main(int argc, char** argv) {
     if (argc == 3 && std::strcmp(argv[1], "--atan-fast-error") == 0) return atan_fast_error(std::atol(argv[2]));
     if (argc == 3 && std::strcmp(argv[1], "--trig-fast-error") == 0) return trig_fast_error(std::atol(argv[2]));
     if (argc == 3 && std::strcmp(argv[1], "--float-trig-fast") == 0) return float_trig_fast(std::atol(argv[2]));
+    if (argc == 3 && std::strcmp(argv[1], "--float-inverse-fast") == 0) return float_inverse_fast(std::atol(argv[2]));
     if (argc == 4 && std::strcmp(argv[1], "--double-cr-unit") == 0 &&
         (std::strcmp(argv[2], "deg") == 0 || std::strcmp(argv[2], "turn") == 0))
         return double_cr_unit(argv[2], std::atol(argv[3]));

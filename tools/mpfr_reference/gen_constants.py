@@ -196,6 +196,14 @@ def main():
     print(f"inline constexpr double thirtytwo_over_pi = {lit(round_bits(32 / PI, 53), '')};")
     for i, c in enumerate((c1, c2, c3), 1):
         print(f"inline constexpr double pi32_{i} = {lit(c, '')};")
+    # With fused multiply-adds (the products exact inside them): pi/32 = pi32_fused_1 +
+    # pi32_fused_2 + rest, both rounded to 53 bits (|rest| < 2^-110).
+    f1 = round_bits(PI / 32, 53)
+    f2 = round_bits(PI / 32 - val(f1), 53)
+    print("// pi/32 = pi32_fused_1 + pi32_fused_2 (53 bits each, rounded; the rest below 2^-110): the same")
+    print("// reduction with fused multiply-adds.")
+    for i, c in enumerate((f1, f2), 1):
+        print(f"inline constexpr double pi32_fused_{i} = {lit(c, '')};")
     print("// sin(k pi/32), cos(k pi/32) for k = 0..63: {sin_hi, sin_lo, cos_hi, cos_lo}, hi rounded to")
     print("// nearest and lo the rounded rest (|error| <= 2^-106 relative; exact zeros stay zero).")
     print("inline constexpr double sin_cos_pi32[64][4] = {")

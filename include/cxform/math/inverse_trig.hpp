@@ -363,18 +363,23 @@ constexpr T acos_impl(T x) noexcept {
 // plain double evaluations below give atan, asin and acos within 2^-49.5; unless the result lies
 // within 64 double ulps (2^-47 relative) of a float midpoint (float_rounding_decided), rounding
 // it is the correctly rounded float, which the double path gives too, so the bits are the same
-// and constant evaluation keeps the double path alone. Checked on every input
+// and constant evaluation keeps the double path alone. Each is written once with madd<Fused>
+// (math/detail/fp.hpp): separate products and sums, or fused multiply-adds, each rounding
+// counted in the bounds below either way. Checked on every input, with and without FMA
 // (bench/math/exhaustive_float.sh).
 
 /// atan v for 0 <= v <= 1 in plain double, within 2^-50.2 relative: c = k/256 nearest v, t =
 /// (v - c) / (1 + v c) (within 2^-51 relative: the difference, the denominator's two roundings,
 /// the quotient), |t| <= 2^-9 < |result| (k = 1 the worst: |t| about the result), atan c from
 /// atan_table, atan t = t + t^3 (-1/3 + z/5 - z^2/7); three sums (2^-53 each).
-constexpr double atan_in_double(double v) noexcept {
+template <bool Fused>
+[[gnu::always_inline]] inline double atan_in_double(double v) noexcept {
     const double fk = static_cast<double>(static_cast<int>(v * 256.0 + 0.5)), c = fk * 0x1p-8,
-                 t = (v - c) / (1.0 + CXFORM_MUL(v, c)), z = CXFORM_MUL(t, t),
-                 p = CXFORM_MUL(CXFORM_MUL(t, z), -0x1.5555555555555p-2 + CXFORM_MUL(z, 0x1.999999999999ap-3 - CXFORM_MUL(z, 0x1.2492492492492p-3)));
-    return atan_table[static_cast<int>(fk)][0] + (atan_table[static_cast<int>(fk)][1] + (t + p));
+                 t = (v - c) / madd<Fused>(v, c, 1.0), z = CXFORM_DETAIL_MUL_RUN_TIME(t, t),
+                 q = madd<Fused>(z, madd<Fused>(z, -0x1.2492492492492p-3, 0x1.999999999999ap-3),
+                                 -0x1.5555555555555p-2);
+    const double(&a)[2] = atan_table[static_cast<int>(fk)];
+    return a[0] + (a[1] + madd<Fused>(CXFORM_DETAIL_MUL_RUN_TIME(t, z), q, t));
 }
 
 /// m pi/2 + a (or - a, when `minus`) for m = 0, 1, 2, 0 <= a <= pi/4, in double: two roundings.
@@ -385,22 +390,27 @@ constexpr double octant_in_double(double a, int m, bool minus) noexcept {
 
 /// atan x for a float 2^-12 <= |x| <= 2^24 in double, within 2^-49.8: atan_in_double(|x|), or
 /// pi/2 - atan_in_double(1/|x|) above 1 (1/|x| within 2^-53, which moves atan by less).
-constexpr double atan_float_in_double(double x) noexcept {
+template <bool Fused>
+[[gnu::always_inline]] inline double atan_float_in_double(double x) noexcept {
     const double ax = x < 0.0 ? -x : x,
-                 r = ax <= 1.0 ? atan_in_double(ax) : octant_in_double(atan_in_double(1.0 / ax), 1, true);
+                 r = ax <= 1.0 ? atan_in_double<Fused>(ax)
+                               : octant_in_double(atan_in_double<Fused>(1.0 / ax), 1, true);
     return x < 0.0 ? -r : r;
 }
 
 /// z P(z), within 2^-53.9 of asin(sqrt z) / sqrt z - 1 for 0 <= z <= 1/4: P = asin_float_poly
 /// (constants.hpp, 2^-51.9 from its function, times z <= 1/4) in Estrin's scheme, whose
 /// roundings move the result by less than 2^-57 of asin(sqrt z) / sqrt z (P ~ 1/6, z P <= 0.05).
-constexpr double asin_series_in_double(double z) noexcept {
+template <bool Fused>
+[[gnu::always_inline]] inline double asin_series_in_double(double z) noexcept {
+#define CXFORM_DETAIL_M CXFORM_DETAIL_MUL_RUN_TIME
     const double* c = asin_float_poly;
-    const double z2 = CXFORM_MUL(z, z), z4 = CXFORM_MUL(z2, z2),
-                 p0 = (c[0] + CXFORM_MUL(z, c[1])) + CXFORM_MUL(z2, c[2] + CXFORM_MUL(z, c[3])),
-                 p1 = (c[4] + CXFORM_MUL(z, c[5])) + CXFORM_MUL(z2, c[6] + CXFORM_MUL(z, c[7])),
-                 p2 = (c[8] + CXFORM_MUL(z, c[9])) + CXFORM_MUL(z2, c[10] + CXFORM_MUL(z, c[11]));
-    return CXFORM_MUL(z, (p0 + CXFORM_MUL(z4, p1)) + CXFORM_MUL(CXFORM_MUL(z4, z4), p2));
+    const double z2 = CXFORM_DETAIL_M(z, z), z4 = CXFORM_DETAIL_M(z2, z2),
+                 p0 = madd<Fused>(z2, madd<Fused>(z, c[3], c[2]), madd<Fused>(z, c[1], c[0])),
+                 p1 = madd<Fused>(z2, madd<Fused>(z, c[7], c[6]), madd<Fused>(z, c[5], c[4])),
+                 p2 = madd<Fused>(z2, madd<Fused>(z, c[11], c[10]), madd<Fused>(z, c[9], c[8]));
+    return CXFORM_DETAIL_M(z, madd<Fused>(CXFORM_DETAIL_M(z4, z4), p2, madd<Fused>(z4, p1, p0)));
+#undef CXFORM_DETAIL_M
 }
 
 /// asin x (acos x, when `acos`) for a float 2^-12 <= |x| < 1 in double, within 2^-50.3, with no
@@ -409,13 +419,17 @@ constexpr double asin_series_in_double(double z) noexcept {
 /// s the same way (2^-51.8: s's rounding more), asin |x| = pi/2 - 2 w and acos x = 2 w or pi -
 /// 2 w (2 w <= pi/3 against a result >= pi/6: 2^-50.8, two roundings more); acos x = pi/2 -
 /// asin x below 1/2 (>= pi/3: 2^-51.7).
-constexpr double asin_acos_float_in_double(double x, bool acos) noexcept {
+template <bool Fused>
+[[gnu::always_inline]] inline double asin_acos_float_in_double(double x, bool acos) noexcept {
     using C = trig_constants<double>;
     const bool xneg = x < 0.0;
     const double ax = xneg ? -x : x;
     const bool outer = ax > 0.5;
-    const double z = outer ? 0.5 * (1.0 - ax) : CXFORM_MUL(ax, ax), s = outer ? cxform::sqrt(z) : ax,
-                 w = s + CXFORM_MUL(s, asin_series_in_double(z));
+    const double z = outer ? 0.5 * (1.0 - ax) : CXFORM_DETAIL_MUL_RUN_TIME(ax, ax),
+                 s = !outer ? ax
+                     : has_sqrt_instruction<double> ? sqrt_instruction(z)  // z >= 2^-25
+                                                    : cxform::sqrt(z),
+                 w = madd<Fused>(s, asin_series_in_double<Fused>(z), s);
     if (acos)
         return outer ? (xneg ? (C::pi_hi - 2.0 * w) + C::pi_lo : 2.0 * w)
                      : (C::pio2_hi - (xneg ? -w : w)) + C::pio2_lo;
@@ -426,11 +440,12 @@ constexpr double asin_acos_float_in_double(double x, bool acos) noexcept {
 /// atan2 of floats y, x, both finite and nonzero with |y/x| in [2^-100, 2^100] (results in the
 /// float normal range), in double, within 2^-49.6: atan_in_double of the smaller magnitude over
 /// the larger (one rounded division), placed as atan2_impl places it.
-constexpr double atan2_float_in_double(double y, double x) noexcept {
+template <bool Fused>
+[[gnu::always_inline]] inline double atan2_float_in_double(double y, double x) noexcept {
     const bool xneg = x < 0.0;
     const double ay = y < 0.0 ? -y : y, ax = xneg ? -x : x;
     const atan2_octant o = octant_of(ay, ax, xneg);
-    const double r = octant_in_double(atan_in_double(o.n / o.d), o.m, o.minus);
+    const double r = octant_in_double(atan_in_double<Fused>(o.n / o.d), o.m, o.minus);
     return y < 0.0 ? -r : r;
 }
 
@@ -448,6 +463,69 @@ inline constexpr std::array<float_correction, 2> atan_float_corrections{{
     {0x3d8d6b23u, 0x3d8d31c3u},  // atan(0x1.1ad646p-4) = 0x1.1a6386p-4
     {0xbd8d6b23u, 0xbd8d31c3u},  // atan(-0x1.1ad646p-4) = -0x1.1a6386p-4
 }};
+
+/// atan, asin and acos of a float x by the double path (correctly rounded, rounded to float,
+/// corrected from the lists above): constant evaluation's result, and the run-time fallback.
+constexpr float atan_float_accurate(float x) noexcept {
+    const double y = atan_impl(static_cast<double>(x));
+    return CXFORM_DETAIL_FLOAT_RESULT(x, y, atan_float_corrections);
+}
+constexpr float asin_float_accurate(float x) noexcept {
+    const double y = asin_impl(static_cast<double>(x));
+    return CXFORM_DETAIL_FLOAT_RESULT(x, y, asin_float_corrections);
+}
+constexpr float acos_float_accurate(float x) noexcept {
+    const double y = acos_impl(static_cast<double>(x));
+    return CXFORM_DETAIL_FLOAT_RESULT(x, y, acos_float_corrections);
+}
+
+/// atan, asin, acos and atan2 of floats at run time where double arithmetic is in hardware: the
+/// evaluations above rounded to float where the inputs are in their ranges and
+/// float_rounding_decided says the rounding is the correct one, else the accurate path. Whole
+/// functions, so that the FMA clones below return the float.
+template <bool Fused>
+[[gnu::always_inline]] inline float atan_float_fast(float x) noexcept {
+    if (float_magnitude_within(x, 0x1p-12f, 0x1p24f)) {
+        const double v = atan_float_in_double<Fused>(static_cast<double>(x));
+        if (float_rounding_decided(v)) return static_cast<float>(v);
+    }
+    return atan_float_accurate(x);
+}
+template <bool Fused>
+[[gnu::always_inline]] inline float asin_float_fast(float x) noexcept {
+    if (float_magnitude_within(x, 0x1p-12f, 0x1.fffffep-1f)) {
+        const double v = asin_acos_float_in_double<Fused>(static_cast<double>(x), false);
+        if (float_rounding_decided(v)) return static_cast<float>(v);
+    }
+    return asin_float_accurate(x);
+}
+template <bool Fused>
+[[gnu::always_inline]] inline float acos_float_fast(float x) noexcept {
+    if (float_magnitude_within(x, 0x1p-12f, 0x1.fffffep-1f)) {
+        const double v = asin_acos_float_in_double<Fused>(static_cast<double>(x), true);
+        if (float_rounding_decided(v)) return static_cast<float>(v);
+    }
+    return acos_float_accurate(x);
+}
+template <bool Fused>
+[[gnu::always_inline]] inline float atan2_float_fast(float y, float x) noexcept {
+    const double ay = y < 0.0f ? -static_cast<double>(y) : static_cast<double>(y),
+                 ax = x < 0.0f ? -static_cast<double>(x) : static_cast<double>(x);
+    if (ax > 0.0 && ax <= 0x1p128 && ay >= ax * 0x1p-100 && ay <= ax * 0x1p100) {
+        const double v = atan2_float_in_double<Fused>(static_cast<double>(y), static_cast<double>(x));
+        if (float_rounding_decided(v)) return static_cast<float>(v);
+    }
+    return atan2_float(y, x);
+}
+
+#if CXFORM_DETAIL_FMA_DISPATCH
+CXFORM_DETAIL_FMA_CLONE float atan_float_fused(float x) noexcept { return atan_float_fast<true>(x); }
+CXFORM_DETAIL_FMA_CLONE float asin_float_fused(float x) noexcept { return asin_float_fast<true>(x); }
+CXFORM_DETAIL_FMA_CLONE float acos_float_fused(float x) noexcept { return acos_float_fast<true>(x); }
+CXFORM_DETAIL_FMA_CLONE float atan2_float_fused(float y, float x) noexcept {
+    return atan2_float_fast<true>(y, x);
+}
+#endif
 
 }  // namespace detail
 
@@ -467,11 +545,11 @@ template <ieee_floating T>
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::atan_float_int(x);
 #else
-        if (!__builtin_is_constant_evaluated() && detail::float_magnitude_within(x, 0x1p-12f, 0x1p24f)) {
-            const double v = detail::atan_float_in_double(static_cast<double>(x));
-            if (detail::float_rounding_decided(v)) return static_cast<float>(v);
-        }
+        if (!__builtin_is_constant_evaluated())
+            return CXFORM_DETAIL_FUSED_OR(detail::atan_float_fused(x),
+                                          detail::atan_float_fast<CXFORM_DETAIL_FAST_FMA>(x));
 #endif
+        // detail::atan_float_accurate spelt out: the call would cost Clang two constexpr steps.
         const double y = detail::atan_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::atan_float_corrections);
     } else
@@ -495,13 +573,9 @@ template <ieee_floating T>
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::atan2_float_int(y, x);
 #else
-        if (const double ay = y < 0.0f ? -static_cast<double>(y) : static_cast<double>(y),
-                         ax = x < 0.0f ? -static_cast<double>(x) : static_cast<double>(x);
-            !__builtin_is_constant_evaluated() && ax > 0.0 && ax <= 0x1p128 && ay >= ax * 0x1p-100 &&
-            ay <= ax * 0x1p100) {
-            const double v = detail::atan2_float_in_double(static_cast<double>(y), static_cast<double>(x));
-            if (detail::float_rounding_decided(v)) return static_cast<float>(v);
-        }
+        if (!__builtin_is_constant_evaluated())
+            return CXFORM_DETAIL_FUSED_OR(detail::atan2_float_fused(y, x),
+                                          detail::atan2_float_fast<CXFORM_DETAIL_FAST_FMA>(y, x));
 #endif
         return detail::atan2_float(y, x);
     } else
@@ -521,11 +595,11 @@ template <ieee_floating T>
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::asin_float_int(x);
 #else
-        if (!__builtin_is_constant_evaluated() && detail::float_magnitude_within(x, 0x1p-12f, 0x1.fffffep-1f)) {
-            const double v = detail::asin_acos_float_in_double(static_cast<double>(x), false);
-            if (detail::float_rounding_decided(v)) return static_cast<float>(v);
-        }
+        if (!__builtin_is_constant_evaluated())
+            return CXFORM_DETAIL_FUSED_OR(detail::asin_float_fused(x),
+                                          detail::asin_float_fast<CXFORM_DETAIL_FAST_FMA>(x));
 #endif
+        // detail::asin_float_accurate spelt out: the call would cost Clang two constexpr steps.
         const double y = detail::asin_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::asin_float_corrections);
     } else
@@ -544,11 +618,11 @@ template <ieee_floating T>
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::acos_float_int(x);
 #else
-        if (!__builtin_is_constant_evaluated() && detail::float_magnitude_within(x, 0x1p-12f, 0x1.fffffep-1f)) {
-            const double v = detail::asin_acos_float_in_double(static_cast<double>(x), true);
-            if (detail::float_rounding_decided(v)) return static_cast<float>(v);
-        }
+        if (!__builtin_is_constant_evaluated())
+            return CXFORM_DETAIL_FUSED_OR(detail::acos_float_fused(x),
+                                          detail::acos_float_fast<CXFORM_DETAIL_FAST_FMA>(x));
 #endif
+        // detail::acos_float_accurate spelt out: the call would cost Clang two constexpr steps.
         const double y = detail::acos_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::acos_float_corrections);
     } else

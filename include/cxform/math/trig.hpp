@@ -215,39 +215,59 @@ inline constexpr std::array<float_correction, 0> tan_float_corrections{};
 // rounding it gives the correctly rounded float, which the double path gives too (correctly
 // rounded, then corrected from its list): the same bits, so constant evaluation keeps the
 // double path alone. |x| < 2^-12, |x| > medium_limit, NaN, infinities and the undecided results
-// (about one in 2^22) take the double path. Checked on every input:
+// (about one in 2^22) take the double path. Checked on every input, with and without FMA:
 // bench/math/exhaustive_float.sh.
 
 /// sin x and cos x for a float x with 2^-12 <= |x| <= medium_limit<double>, in plain double,
-/// each within 2^-49.7 relative, with no branch on x and no division:
-/// - x = k pi/32 + y, k = round(x 32/pi) (|k| < 2^25; k mod 64 picks the table row) and y = ((x
-///   - k pi32_1) - k pi32_2) - k pi32_3: the two products with the 28-bit pieces are exact, the
-///   first difference too (Sterbenz), then two roundings (2^-53 |y| each) and k pi32_3's and
-///   pi32_3's own (2^-89.4 absolute); |y| <= pi/64 (1 + 2^-40). No float in the range comes
-///   closer to a nonzero multiple of pi/32 than |y| = 2^-31.8 (x = 0x1.f9cbe2p+3: every one
-///   checked, `math_accuracy --float-trig-fast`), so y is within 2^-51.9 relative (k = 0: y = x
+/// each within 2^-49.7 relative, with no branch on x and no division; separate products and
+/// sums, or fused multiply-adds when `Fused` (madd, math/detail/fp.hpp):
+/// - x = k pi/32 + y, k = round(x 32/pi) (|k| < 2^25; k mod 64 picks the table row). Separate:
+///   y = ((x - k pi32_1) - k pi32_2) - k pi32_3; the two products with the 28-bit pieces are
+///   exact, the first difference too (Sterbenz), then two roundings (2^-53 |y| each) and k
+///   pi32_3's and pi32_3's own (2^-89.4 absolute). Fused: y = fma(-k, pi32_fused_1, x) - k
+///   pi32_fused_2; the fma's exact value is y + k (pi/32 - pi32_fused_1), |k (...)| < 2^-33.9,
+///   then its rounding, the product's and the difference's, and k times the rest (2^-85).
+///   |y| <= pi/64 (1 + 2^-27). No float in the range comes closer to a nonzero multiple of pi/32
+///   than |y| = 2^-31.8 (x = 0x1.f9cbe2p+3: every one checked, `math_accuracy
+///   --float-trig-fast`), so y is within 2^-51.9 relative separate, 2^-51.4 fused (k = 0: y = x
 ///   exactly).
-/// - With z = y^2, sin y = y + y z (s3 + z (s5 + z (s7 + z s9))) (truncation 2^-68.7; the sum
-///   2^-53) and cos y - 1 = z (c2 + z (c4 + z (c6 + z c8))) (truncation 2^-65.3; |cos y - 1| <=
-///   2^-9.7), Taylor coefficients rounded once.
-/// - (S, C) = sin, cos of k pi/32 (sin_cos_pi32: hi + lo): sin x = S + ((S (cos y - 1) + C sin
-///   y) + S_lo), cos x = C + ((C (cos y - 1) - S sin y) + C_lo). Relative to the result R,
-///   |S| <= 2 |R| and |C sin y| <= |R| (for sin; the other way round for cos): R is at least
-///   sin(pi/64) unless S = 0 exactly (k = 0 mod 32; for cos, C = 0 at k = 16 mod 32), where R is
-///   sin y times +-1. So: y (2^-51.9), sin y (2^-53), C's rounding, the product, the two inner
-///   sums and the last (2^-53 |R| each): 2^-49.7.
-[[gnu::always_inline]] constexpr sincos_result<double> sin_cos_pi32_in_double(double x) noexcept {
+/// - With z = y^2, sin y = y + y z Ps(z), Ps = s3 + z s5 + z^2 (s7 + z s9) (truncation 2^-68.7),
+///   and cos y - 1 = z Pc(z), Pc = -1/2 + z c4 + z^2 (c6 + z c8) (truncation 2^-65.3 absolute),
+///   Taylor coefficients rounded once, in Estrin's scheme.
+/// - (S, C) = sin, cos of k pi/32 (sin_cos_pi32: hi + lo). sin x = ((S + C y) + (S z) Pc) +
+///   ((C y z) Ps + S_lo), cos x = ((C - S y) + (C z) Pc) + (-(S y z) Ps + C_lo). For sin, the
+///   result R is at least sin(pi/64) unless S = 0 exactly (k = 0 mod 32: then R = C sin y, C =
+///   +-1, and S + C y is exact), |S| <= 2 |R|, |C y| <= |R| and S + C y = R (1 + O(y^2)); the
+///   terms in z are below 2^-8.7 |R|, their roundings and those of Ps and Pc below 2^-60 |R|.
+///   So: y (2^-51.4), C's rounding (times y: 2^-53), C y, the sum with S, the sum with the
+///   (S z) Pc term and the last one (2^-53 |R| each): 2^-50.0 (fused) or 2^-50.2. cos: the same
+///   with S and C exchanged (C = 0 exactly at k = 16 mod 32).
+template <bool Fused>
+[[gnu::always_inline]] inline sincos_result<double> sin_cos_pi32_in_double(double x) noexcept {
     using K = trig_coefficients<double>;
-    const double kd = CXFORM_DETAIL_NEAREST_INTEGER(double, x * thirtytwo_over_pi),
-        y = ((x - CXFORM_MUL(kd, pi32_1)) - CXFORM_MUL(kd, pi32_2)) - CXFORM_MUL(kd, pi32_3),
-        z = CXFORM_MUL(y, y),
-        sy = y + CXFORM_MUL(CXFORM_MUL(y, z), K::s3 + CXFORM_MUL(z, K::s5 + CXFORM_MUL(
-                                                   z, K::s7 + CXFORM_MUL(z, K::s9)))),
-        cm = CXFORM_MUL(z, -0.5 + CXFORM_MUL(z, K::c4 + CXFORM_MUL(
-                                                    z, K::c6 + CXFORM_MUL(z, K::c8))));
-    const double(&t)[4] = sin_cos_pi32[static_cast<std::int64_t>(kd) & 63];
-    return {t[0] + ((CXFORM_MUL(t[0], cm) + CXFORM_MUL(t[2], sy)) + t[1]),
-            t[2] + ((CXFORM_MUL(t[2], cm) - CXFORM_MUL(t[0], sy)) + t[3])};
+#define CXFORM_DETAIL_M CXFORM_DETAIL_MUL_RUN_TIME
+    double y;
+    std::size_t row;
+    if constexpr (Fused) {
+        const double t = __builtin_fma(x, thirtytwo_over_pi, round_magic<double>),
+                     kd = t - round_magic<double>;
+        y = __builtin_fma(-kd, pi32_fused_1, x) - CXFORM_DETAIL_M(kd, pi32_fused_2);
+        row = static_cast<std::size_t>(std::bit_cast<std::uint64_t>(t) & 63u);
+    } else {
+        const double kd = CXFORM_DETAIL_NEAREST_INTEGER(double, x * thirtytwo_over_pi);
+        y = ((x - CXFORM_DETAIL_M(kd, pi32_1)) - CXFORM_DETAIL_M(kd, pi32_2)) - CXFORM_DETAIL_M(kd, pi32_3);
+        row = static_cast<std::size_t>(static_cast<std::int64_t>(kd) & 63);
+    }
+    const double z = CXFORM_DETAIL_M(y, y), z2 = CXFORM_DETAIL_M(z, z),
+                 ps = madd<Fused>(z2, madd<Fused>(z, K::s9, K::s7), madd<Fused>(z, K::s5, K::s3)),
+                 pc = madd<Fused>(z2, madd<Fused>(z, K::c8, K::c6), madd<Fused>(z, K::c4, -0.5));
+    const double(&t)[4] = sin_cos_pi32[row];
+    const double s = t[0], c = t[2], sy = CXFORM_DETAIL_M(s, y), cy = CXFORM_DETAIL_M(c, y);
+    return {madd<Fused>(CXFORM_DETAIL_M(s, z), pc, madd<Fused>(c, y, s)) +
+                madd<Fused>(CXFORM_DETAIL_M(cy, z), ps, t[1]),
+            madd<Fused>(CXFORM_DETAIL_M(c, z), pc, madd<Fused>(-s, y, c)) +
+                madd<Fused>(-CXFORM_DETAIL_M(sy, z), ps, t[3])};
+#undef CXFORM_DETAIL_M
 }
 
 /// The largest float <= v (v positive, within float's range), for the bound below.
@@ -266,6 +286,74 @@ inline constexpr float float_trig_fast_end = float_below(medium_limit<double>);
 constexpr bool float_in_double_range(float x) noexcept {
     return float_magnitude_within(x, 0x1p-12f, float_trig_fast_end);
 }
+
+/// sin, cos, tan and both of a float x by the double path (correctly rounded, rounded to float,
+/// corrected from the lists above): constant evaluation's result, and the run-time fallback.
+constexpr float sin_float_accurate(float x) noexcept {
+    const double y = sin_impl(static_cast<double>(x));
+    return CXFORM_DETAIL_FLOAT_RESULT(x, y, sin_float_corrections);
+}
+constexpr float cos_float_accurate(float x) noexcept {
+    const double y = cos_impl(static_cast<double>(x));
+    return CXFORM_DETAIL_FLOAT_RESULT(x, y, cos_float_corrections);
+}
+constexpr float tan_float_accurate(float x) noexcept {
+    const double y = tan_impl(static_cast<double>(x));
+    return CXFORM_DETAIL_FLOAT_RESULT(x, y, tan_float_corrections);
+}
+constexpr sincos_result<float> sincos_float_accurate(float x) noexcept {
+    const auto r = sincos_impl(static_cast<double>(x));
+    return {CXFORM_DETAIL_FLOAT_RESULT(x, r.sin, sin_float_corrections),
+            CXFORM_DETAIL_FLOAT_RESULT(x, r.cos, cos_float_corrections)};
+}
+
+/// sin, cos, tan and both of a float x at run time where double arithmetic is in hardware:
+/// sin_cos_pi32_in_double<Fused> (tan: the quotient, within 2^-48.6) rounded to float where x is
+/// in float_in_double_range and float_rounding_decided says the rounding is the correct one,
+/// else the accurate path. Whole functions, so that the FMA clones below return the float.
+template <bool Fused>
+[[gnu::always_inline]] inline float sin_float_fast(float x) noexcept {
+    if (float_in_double_range(x)) {
+        const double v = sin_cos_pi32_in_double<Fused>(static_cast<double>(x)).sin;
+        if (float_rounding_decided(v)) return static_cast<float>(v);
+    }
+    return sin_float_accurate(x);
+}
+template <bool Fused>
+[[gnu::always_inline]] inline float cos_float_fast(float x) noexcept {
+    if (float_in_double_range(x)) {
+        const double v = sin_cos_pi32_in_double<Fused>(static_cast<double>(x)).cos;
+        if (float_rounding_decided(v)) return static_cast<float>(v);
+    }
+    return cos_float_accurate(x);
+}
+template <bool Fused>
+[[gnu::always_inline]] inline float tan_float_fast(float x) noexcept {
+    if (float_in_double_range(x)) {
+        const sincos_result<double> k = sin_cos_pi32_in_double<Fused>(static_cast<double>(x));
+        const double v = k.sin / k.cos;
+        if (float_rounding_decided(v)) return static_cast<float>(v);
+    }
+    return tan_float_accurate(x);
+}
+template <bool Fused>
+[[gnu::always_inline]] inline sincos_result<float> sincos_float_fast(float x) noexcept {
+    if (float_in_double_range(x)) {
+        const sincos_result<double> k = sin_cos_pi32_in_double<Fused>(static_cast<double>(x));
+        if (float_rounding_decided(k.sin) && float_rounding_decided(k.cos))
+            return {static_cast<float>(k.sin), static_cast<float>(k.cos)};
+    }
+    return sincos_float_accurate(x);
+}
+
+#if CXFORM_DETAIL_FMA_DISPATCH
+CXFORM_DETAIL_FMA_CLONE float sin_float_fused(float x) noexcept { return sin_float_fast<true>(x); }
+CXFORM_DETAIL_FMA_CLONE float cos_float_fused(float x) noexcept { return cos_float_fast<true>(x); }
+CXFORM_DETAIL_FMA_CLONE float tan_float_fused(float x) noexcept { return tan_float_fast<true>(x); }
+CXFORM_DETAIL_FMA_CLONE sincos_result<float> sincos_float_fused(float x) noexcept {
+    return sincos_float_fast<true>(x);
+}
+#endif
 
 }  // namespace detail
 
@@ -287,11 +375,11 @@ template <ieee_floating T>
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::sin_float_int(x);
 #else
-        if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
-            const sincos_result<double> k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
-            if (detail::float_rounding_decided(k.sin)) return static_cast<float>(k.sin);
-        }
+        if (!__builtin_is_constant_evaluated())
+            return CXFORM_DETAIL_FUSED_OR(detail::sin_float_fused(x),
+                                          detail::sin_float_fast<CXFORM_DETAIL_FAST_FMA>(x));
 #endif
+        // detail::sin_float_accurate spelt out: the call would cost Clang two constexpr steps.
         const double y = detail::sin_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::sin_float_corrections);
     } else
@@ -310,11 +398,11 @@ template <ieee_floating T>
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::cos_float_int(x);
 #else
-        if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
-            const sincos_result<double> k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
-            if (detail::float_rounding_decided(k.cos)) return static_cast<float>(k.cos);
-        }
+        if (!__builtin_is_constant_evaluated())
+            return CXFORM_DETAIL_FUSED_OR(detail::cos_float_fused(x),
+                                          detail::cos_float_fast<CXFORM_DETAIL_FAST_FMA>(x));
 #endif
+        // detail::cos_float_accurate spelt out: the call would cost Clang two constexpr steps.
         const double y = detail::cos_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::cos_float_corrections);
     } else
@@ -333,12 +421,11 @@ template <ieee_floating T>
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::tan_float_int(x);
 #else
-        if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
-            const sincos_result<double> k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
-            const double v = k.sin / k.cos;  // within 2^-48.6
-            if (detail::float_rounding_decided(v)) return static_cast<float>(v);
-        }
+        if (!__builtin_is_constant_evaluated())
+            return CXFORM_DETAIL_FUSED_OR(detail::tan_float_fused(x),
+                                          detail::tan_float_fast<CXFORM_DETAIL_FAST_FMA>(x));
 #endif
+        // detail::tan_float_accurate spelt out: the call would cost Clang two constexpr steps.
         const double y = detail::tan_impl(static_cast<double>(x));
         return CXFORM_DETAIL_FLOAT_RESULT(x, y, detail::tan_float_corrections);
     } else
@@ -357,12 +444,11 @@ template <ieee_floating T>
             return {r.sin, r.cos};
         }
 #else
-        if (!__builtin_is_constant_evaluated() && detail::float_in_double_range(x)) {
-            const sincos_result<double> k = detail::sin_cos_pi32_in_double(static_cast<double>(x));
-            if (detail::float_rounding_decided(k.sin) && detail::float_rounding_decided(k.cos))
-                return {static_cast<float>(k.sin), static_cast<float>(k.cos)};
-        }
+        if (!__builtin_is_constant_evaluated())
+            return CXFORM_DETAIL_FUSED_OR(detail::sincos_float_fused(x),
+                                          detail::sincos_float_fast<CXFORM_DETAIL_FAST_FMA>(x));
 #endif
+        // detail::sincos_float_accurate spelt out: the call would cost Clang two constexpr steps.
         const auto r = detail::sincos_impl(static_cast<double>(x));
         return {CXFORM_DETAIL_FLOAT_RESULT(x, r.sin, detail::sin_float_corrections),
                 CXFORM_DETAIL_FLOAT_RESULT(x, r.cos, detail::cos_float_corrections)};

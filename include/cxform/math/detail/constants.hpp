@@ -678,6 +678,10 @@ inline constexpr double thirtytwo_over_pi = 0x145f306dc9c883p-49;
 inline constexpr double pi32_1 = 0xc90fdaap-31;
 inline constexpr double pi32_2 = 0x885a308p-61;
 inline constexpr double pi32_3 = 0x1a62633145c06ep-114;
+// pi/32 = pi32_fused_1 + pi32_fused_2 (53 bits each, rounded; the rest below 2^-110): the same
+// reduction with fused multiply-adds.
+inline constexpr double pi32_fused_1 = 0x1921fb54442d18p-56;
+inline constexpr double pi32_fused_2 = 0x11a62633145c07p-110;
 // sin(k pi/32), cos(k pi/32) for k = 0..63: {sin_hi, sin_lo, cos_hi, cos_lo}, hi rounded to
 // nearest and lo the rounded rest (|error| <= 2^-106 relative; exact zeros stay zero).
 inline constexpr double sin_cos_pi32[64][4] = {

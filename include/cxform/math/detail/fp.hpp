@@ -82,6 +82,31 @@ template <class T>
 #  endif
 #endif
 
+// The float functions' run-time fast paths (plain double evaluations rounded once to float:
+// trig.hpp, inverse_trig.hpp) are written once with madd<Fused> below: separate products and
+// sums, or fused multiply-adds where FMA is an instruction. Where the build does not enable FMA
+// but the CPU may have it (x86-64 with GCC or Clang, hosted), each fast path also has a clone
+// compiled for FMA (CXFORM_DETAIL_FMA_CLONE), and each call takes it when
+// __builtin_cpu_supports("fma") says so, as glibc's ifunc picks its own FMA variants: that is
+// CXFORM_DETAIL_FMA_DISPATCH. Both evaluations are within the fast path's proved bound and its
+// rounding test then returns the correctly rounded float, so the bits are the same either way
+// (tests/math_trig.cpp compares them; bench/math/exhaustive_float.sh checks every input).
+// Before the C runtime has identified the CPU (static initialisers of other libraries), the
+// test reads "no FMA": the separate path, the same bits. Define CXFORM_NO_FMA_DISPATCH to
+// compile the clones out (freestanding x86-64 builds without libgcc's __cpu_model).
+// CXFORM_DETAIL_FUSED_OR(fused, separate): the clone's call where there is dispatch and the CPU
+// has FMA, else `separate` (the evaluation as the build compiles it).
+#if !defined(CXFORM_NO_FMA_DISPATCH) && !CXFORM_DETAIL_FAST_FMA && defined(__x86_64__) && \
+    defined(__GNUC__) && __STDC_HOSTED__ && !defined(__FAST_MATH__)
+#  define CXFORM_DETAIL_FMA_DISPATCH 1
+#  define CXFORM_DETAIL_FMA_CLONE [[gnu::target("fma"), gnu::noinline]] inline
+#  define CXFORM_DETAIL_CPU_HAS_FMA() __builtin_cpu_supports("fma")
+#  define CXFORM_DETAIL_FUSED_OR(fused, separate) (CXFORM_DETAIL_CPU_HAS_FMA() ? (fused) : (separate))
+#else
+#  define CXFORM_DETAIL_FMA_DISPATCH 0
+#  define CXFORM_DETAIL_FUSED_OR(fused, separate) (separate)
+#endif
+
 /// a * b - p for doubles a, b and p = a * b rounded, exactly (two_prod's precondition): the fused
 /// multiply-add (fused_product_error) at run time where it is an instruction, else `splits` (the
 /// same value by exact split products). A macro, so that the constant evaluator meets only
@@ -106,6 +131,18 @@ template <class T>
         (void)a, (void)b, (void)p;
         return T(0);
     }
+}
+
+/// a * b + c for doubles at run time (the float fast paths): one rounding when `Fused` (an FMA
+/// instruction where the code is compiled for FMA: CXFORM_DETAIL_FAST_FMA or a
+/// CXFORM_DETAIL_FMA_CLONE), else the pinned product and the sum, two roundings. The fast paths'
+/// error bounds count both roundings, so they hold for either. Never constant-evaluated.
+template <bool Fused>
+[[nodiscard, gnu::always_inline]] inline double madd(double a, double b, double c) noexcept {
+    if constexpr (Fused)
+        return __builtin_fma(a, b, c);
+    else
+        return CXFORM_DETAIL_MUL_RUN_TIME(a, b) + c;
 }
 
 /// a * b = p + e exactly (Dekker/Veltkamp split; for double at run time the fused multiply-add
