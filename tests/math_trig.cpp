@@ -160,6 +160,24 @@ void check_fast_path(const char* what, const std::vector<float>& in, float lo, f
 
 }  // namespace
 
+TEST_CASE("math: the reciprocal estimate of the float atan paths is within its bound", "[math]") {
+    // atan_octant_in_double's proof takes |r d - 1| <= 1.5 2^-12 from x86's rcpss (Intel's and
+    // AMD's manuals) or the division elsewhere: every float in [1, 2), and powers of two across
+    // the range it is used on ([2^-125, 2^125]), checked on the CPU running the tests.
+    double worst = 0;
+    for (auto b = std::bit_cast<std::uint32_t>(1.0f); b < std::bit_cast<std::uint32_t>(2.0f); ++b) {
+        const float d = cxform_test::opaque(std::bit_cast<float>(b));
+        worst = std::max(worst, std::fabs(static_cast<double>(cxform::detail::reciprocal_estimate(d)) * d - 1.0));
+    }
+    for (int e = -125; e <= 125; ++e)
+        for (const float m : {1.0f, 1.3f, 1.999f}) {
+            const float d = cxform_test::opaque(std::ldexp(m, e));
+            worst = std::max(worst, std::fabs(static_cast<double>(cxform::detail::reciprocal_estimate(d)) * d - 1.0));
+        }
+    CHECK(worst <= 0x1.8p-12);
+    CHECK(worst > 0.0);  // an estimate on x86, the rounded quotient elsewhere: never exact everywhere
+}
+
 TEST_CASE("math: float fast paths, separate and fused, give the double path's floats", "[math]") {
     // The fast paths (math/trig.hpp, math/inverse_trig.hpp) are written once for separate
     // products and once fused (madd): the fused one runs here through the C library's fma (the
@@ -167,7 +185,7 @@ TEST_CASE("math: float fast paths, separate and fused, give the double path's fl
     // CPU has FMA (CXFORM_DETAIL_FMA_DISPATCH). Reference: the double path, rounded and corrected
     // (correctly rounded; tests/math_mpfr checks it against MPFR). Inputs near multiples of pi/32
     // (the trig reduction's worst) and near (k + 1/2)/256 and its reciprocal (where the atan
-    // reduction's row changes).
+    // reduction's row depends on the reciprocal estimate).
     using namespace cxform::detail;
     std::vector<double> pi32, half256;
     for (double k = 1; k < 0x1p24; k = k * 1.37 + 1) pi32.push_back(k * 0x1.921fb54442d18p-4);

@@ -368,34 +368,68 @@ constexpr T acos_impl(T x) noexcept {
 // counted in the bounds below either way. Checked on every input, with and without FMA
 // (bench/math/exhaustive_float.sh).
 
-/// atan v for 0 <= v <= 1 in plain double, within 2^-50.2 relative: c = k/256 nearest v, t =
-/// (v - c) / (1 + v c) (within 2^-51 relative: the difference, the denominator's two roundings,
-/// the quotient), |t| <= 2^-9 < |result| (k = 1 the worst: |t| about the result), atan c from
-/// atan_table, atan t = t + t^3 (-1/3 + z/5 - z^2/7); three sums (2^-53 each).
-template <bool Fused>
-[[gnu::always_inline]] inline double atan_in_double(double v) noexcept {
-    const double fk = static_cast<double>(static_cast<int>(v * 256.0 + 0.5)), c = fk * 0x1p-8,
-                 t = (v - c) / madd<Fused>(v, c, 1.0), z = CXFORM_DETAIL_MUL_RUN_TIME(t, t),
-                 q = madd<Fused>(z, madd<Fused>(z, -0x1.2492492492492p-3, 0x1.999999999999ap-3),
-                                 -0x1.5555555555555p-2);
-    const double(&a)[2] = atan_table[static_cast<int>(fk)];
-    return a[0] + (a[1] + madd<Fused>(CXFORM_DETAIL_MUL_RUN_TIME(t, z), q, t));
+/// An estimate of 1/d for a float d in [2^-125, 2^125], within 1.5 2^-12 relative, in a few
+/// cycles: x86's rcpss (the bound of Intel's and AMD's manuals; the exact values may differ
+/// between CPUs, which changes only the table row atan_octant_in_double picks, never its bound
+/// or the float returned), else the division.
+[[gnu::always_inline]] inline float reciprocal_estimate(float d) noexcept {
+#if defined(__SSE__)
+    using v4sf = float __attribute__((vector_size(16)));
+    return __builtin_ia32_rcpss(v4sf{d, 0.0f, 0.0f, 0.0f})[0];
+#else
+    return 1.0f / d;
+#endif
 }
 
-/// m pi/2 + a (or - a, when `minus`) for m = 0, 1, 2, 0 <= a <= pi/4, in double: two roundings.
-constexpr double octant_in_double(double a, int m, bool minus) noexcept {
+/// m pi/2 + atan(n / d) (- atan(n / d) where `octant` says so) for floats 0 <= n <= d, d in
+/// [2^-125, 2^125], in plain double with one division and no branch, within 2^-50.1 relative;
+/// octant 0: atan, 1: pi/2 - atan, 2: pi - atan, 3: pi/2 + atan (steep + 2 xneg for atan2):
+/// - c = q rounded to a multiple of 2^-8, q = n reciprocal_estimate(d) in float (|q - n/d| <=
+///   (1.5 2^-12 + 2^-24) n/d), so |n/d - c| <= 0.594 2^-8 = 2^-8.75 and c <= 1.
+/// - t = (n - c d) / (d + c n) = tan(atan(n/d) - atan c): the numerator exact (c d has at most
+///   33 bits, and it and n lie within 34 bits of each other), the denominator and the quotient
+///   rounded (2^-52 relative); |t| <= 2^-8.75; atan t = t + t z (-1/3 + z/5) (truncation t^7/7,
+///   2^-55.3 relative).
+/// - atan c from atan_table (hi + lo, 2^-106), the result (m pi/2 +- atan c hi) + ((m pi/2 lo
+///   +- atan c lo) +- atan t). For m = 0 the result R is atan(n/d): with c = 0 it is about t;
+///   else R >= atan(0.406 2^-8) and |t| <= 1.47 R, so t's error, the truncation and the three
+///   sums (2^-53 of at most 1.5 R each, the last of R) give 2^-50.1. For m = 1, 2 the result is
+///   at least pi/4 >= atan(n/d) and the first sum's rounding dominates.
+template <bool Fused>
+[[gnu::always_inline]] inline double atan_octant_in_double(float n, float d, unsigned octant) noexcept {
     using C = trig_constants<double>;
-    return m == 0 ? (minus ? -a : a) : (m * C::pio2_hi + (minus ? -a : a)) + m * C::pio2_lo;
+#if defined(__FAST_MATH__) && !defined(__clang__)
+    const float cf = CXFORM_DETAIL_NEAREST_INTEGER(float, (n * reciprocal_estimate(d)) * 256.0f) * 0x1p-8f;
+#else
+    // 1.5 2^15: float's ulp there is 2^-8.
+    const float cf = (n * reciprocal_estimate(d) + 0x1.8p15f) - 0x1.8p15f;
+#endif
+    // The sign and m pi/2 from a table, not from branches the compilers make of selects (they
+    // mispredict half the time on random quadrants: measured 16 ns instead of 6 per call).
+    static constexpr double octants[4][3] = {{1.0, 0.0, 0.0},
+                                             {-1.0, C::pio2_hi, C::pio2_lo},
+                                             {-1.0, C::pi_hi, C::pi_lo},
+                                             {1.0, C::pio2_hi, C::pio2_lo}};
+    const double(&o)[3] = octants[octant & 3u];
+    const double(&a)[2] = atan_table[static_cast<int>(cf * 256.0f)];
+    const double s = o[0], c = static_cast<double>(cf), nd = static_cast<double>(n),
+                 dd = static_cast<double>(d),
+                 t = (CXFORM_DETAIL_MUL_RUN_TIME(s, nd) - CXFORM_DETAIL_MUL_RUN_TIME(s * c, dd)) /
+                     madd<Fused>(c, nd, dd),
+                 z = CXFORM_DETAIL_MUL_RUN_TIME(t, t),
+                 p = madd<Fused>(CXFORM_DETAIL_MUL_RUN_TIME(t, z),
+                                 madd<Fused>(z, 0x1.999999999999ap-3, -0x1.5555555555555p-2), t);
+    return madd<Fused>(s, a[0], o[1]) + (madd<Fused>(s, a[1], o[2]) + p);
 }
 
-/// atan x for a float 2^-12 <= |x| <= 2^24 in double, within 2^-49.8: atan_in_double(|x|), or
-/// pi/2 - atan_in_double(1/|x|) above 1 (1/|x| within 2^-53, which moves atan by less).
+/// atan x for a float 2^-12 <= |x| <= 2^24 in double, within 2^-50.1: atan(|x| / 1), or pi/2 -
+/// atan(1 / |x|) above 1 (atan_octant_in_double), with x's sign.
 template <bool Fused>
-[[gnu::always_inline]] inline double atan_float_in_double(double x) noexcept {
-    const double ax = x < 0.0 ? -x : x,
-                 r = ax <= 1.0 ? atan_in_double<Fused>(ax)
-                               : octant_in_double(atan_in_double<Fused>(1.0 / ax), 1, true);
-    return x < 0.0 ? -r : r;
+[[gnu::always_inline]] inline double atan_float_in_double(float x) noexcept {
+    const float ax = __builtin_fabsf(x);
+    return __builtin_copysign(atan_octant_in_double<Fused>(ax < 1.0f ? ax : 1.0f, ax > 1.0f ? ax : 1.0f,
+                                                           ax > 1.0f ? 1u : 0u),
+                              static_cast<double>(x));
 }
 
 /// z P(z), within 2^-53.9 of asin(sqrt z) / sqrt z - 1 for 0 <= z <= 1/4: P = asin_float_poly
@@ -437,16 +471,15 @@ template <bool Fused>
     return xneg ? -r : r;
 }
 
-/// atan2 of floats y, x, both finite and nonzero with |y/x| in [2^-100, 2^100] (results in the
-/// float normal range), in double, within 2^-49.6: atan_in_double of the smaller magnitude over
-/// the larger (one rounded division), placed as atan2_impl places it.
+/// atan2 of floats y, x with |y/x| in [2^-100, 2^100] and max(|y|, |x|) in [2^-125, 2^125]
+/// (results in the float normal range), in double, within 2^-50.1: atan_octant_in_double of the
+/// smaller magnitude over the larger, placed as atan2_impl places it, with y's sign.
 template <bool Fused>
-[[gnu::always_inline]] inline double atan2_float_in_double(double y, double x) noexcept {
-    const bool xneg = x < 0.0;
-    const double ay = y < 0.0 ? -y : y, ax = xneg ? -x : x;
-    const atan2_octant o = octant_of(ay, ax, xneg);
-    const double r = octant_in_double(atan_in_double<Fused>(o.n / o.d), o.m, o.minus);
-    return y < 0.0 ? -r : r;
+[[gnu::always_inline]] inline double atan2_float_in_double(float y, float x) noexcept {
+    const float ay = __builtin_fabsf(y), ax = __builtin_fabsf(x);
+    const unsigned octant = static_cast<unsigned>(ay > ax) | (std::bit_cast<std::uint32_t>(x) >> 30 & 2u);
+    return __builtin_copysign(atan_octant_in_double<Fused>(ay < ax ? ay : ax, ay > ax ? ay : ax, octant),
+                              static_cast<double>(y));
 }
 
 // The float inputs whose double evaluation rounds to the wrong float (float_rounding.hpp), with
@@ -486,7 +519,7 @@ constexpr float acos_float_accurate(float x) noexcept {
 template <bool Fused>
 [[gnu::always_inline]] inline float atan_float_fast(float x) noexcept {
     if (float_magnitude_within(x, 0x1p-12f, 0x1p24f)) {
-        const double v = atan_float_in_double<Fused>(static_cast<double>(x));
+        const double v = atan_float_in_double<Fused>(x);
         if (float_rounding_decided(v)) return static_cast<float>(v);
     }
     return atan_float_accurate(x);
@@ -510,9 +543,10 @@ template <bool Fused>
 template <bool Fused>
 [[gnu::always_inline]] inline float atan2_float_fast(float y, float x) noexcept {
     const double ay = y < 0.0f ? -static_cast<double>(y) : static_cast<double>(y),
-                 ax = x < 0.0f ? -static_cast<double>(x) : static_cast<double>(x);
-    if (ax > 0.0 && ax <= 0x1p128 && ay >= ax * 0x1p-100 && ay <= ax * 0x1p100) {
-        const double v = atan2_float_in_double<Fused>(static_cast<double>(y), static_cast<double>(x));
+                 ax = x < 0.0f ? -static_cast<double>(x) : static_cast<double>(x),
+                 big = ay > ax ? ay : ax;
+    if (ay >= ax * 0x1p-100 && ay <= ax * 0x1p100 && big >= 0x1p-125 && big <= 0x1p125) {
+        const double v = atan2_float_in_double<Fused>(y, x);
         if (float_rounding_decided(v)) return static_cast<float>(v);
     }
     return atan2_float(y, x);
