@@ -249,6 +249,41 @@ TEST_CASE("math: float fast paths, separate and fused, give the double path's fl
 }
 #endif
 
+TEST_CASE("math: double paths with fused product errors give the same values", "[math]") {
+    // The correctly rounded double functions take `Fused` (math/detail/fp.hpp): the exact error
+    // of a product by fma instead of Dekker's splits, the same value, so every intermediate must
+    // be the same. The fused kernels run here through the C library's fma (the instruction's
+    // values) on any CPU, hi and lo compared bit for bit; then the public calls, which take the
+    // FMA clones where the CPU has FMA (CXFORM_DETAIL_FMA_DISPATCH), against the separate impls.
+    using namespace cxform::detail;
+    auto rng = cxform_test::make_rng(20261223);
+    const auto same = [](double a, double b) {
+        return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) || (std::isnan(a) && std::isnan(b));
+    };
+    const auto same_dd = [&](dd<double> a, dd<double> b) { return same(a.hi, b.hi) && same(a.lo, b.lo); };
+    std::uniform_real_distribution<double> unit(0.0, 1.0), wide(-8.0, 8.0);
+    long kernels = 0, functions = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const double u = cxform_test::opaque(unit(rng)), v = cxform_test::opaque(unit(rng)),
+                     n = u < v ? u : v, d = u < v ? v : u, w = cxform_test::opaque(wide(rng)),
+                     any = std::bit_cast<double>(static_cast<std::uint64_t>(rng()));
+        kernels += !same_dd(two_prod<double, true>(w, u), two_prod<double, false>(w, u));
+        kernels += !same_dd(dd_div<double, true>({w, 0.0}, {d, 0.0}), dd_div<double, false>({w, 0.0}, {d, 0.0}));
+        kernels += !same_dd(atan_table_kernel<true>({n, 0.0}, {d, 0.0}), atan_table_kernel<false>({n, 0.0}, {d, 0.0}));
+        kernels += !same_dd(sqrt_one_minus_square<double, true>(u), sqrt_one_minus_square<double, false>(u));
+        for (const double x : {w, u, any}) {
+            functions += !same(cxform::tan(x), tan_impl<false>(x)) + !same(cxform::atan(x), atan_impl<false>(x)) +
+                         !same(cxform::asin(x), asin_impl<false>(x)) + !same(cxform::acos(x), acos_impl<false>(x)) +
+                         !same(cxform::atan2(x, w), atan2_impl<false>(x, w)) + !same(cxform::sin(x), sin_impl(x)) +
+                         !same(cxform::cos(x), cos_impl(x));
+            functions += !same(tan_impl<true>(x), tan_impl<false>(x)) + !same(atan_impl<true>(x), atan_impl<false>(x)) +
+                         !same(asin_impl<true>(x), asin_impl<false>(x)) + !same(atan2_impl<true>(x, w), atan2_impl<false>(x, w));
+        }
+    }
+    CHECK(kernels == 0);
+    CHECK(functions == 0);
+}
+
 // At run time cxform::sqrt is the square-root instruction where the target has one
 // (math/sqrt.hpp), so the software path would otherwise run only in constant evaluation: its
 // core, sqrt_unit on [1, 4), is run here on random inputs against the C library's sqrt (the

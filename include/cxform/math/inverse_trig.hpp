@@ -103,13 +103,13 @@ constexpr dd<T> pi_minus(dd<T> a) noexcept {
 }
 
 /// sqrt(1 - x^2) for 0 <= x < 1, as hi + lo (1 - x^2 formed exactly).
-template <class T>
+template <class T, bool Fused = CXFORM_DETAIL_FUSED_DEFAULT>
 constexpr dd<T> sqrt_one_minus_square(T x) noexcept {
-    const dd<T> x2 = two_prod(x, x);
+    const dd<T> x2 = two_prod<T, Fused>(x, x);
     const dd<T> w0 = two_sum(T(1), -x2.hi);
     const dd<T> w = fast_two_sum(w0.hi, w0.lo - x2.lo);
     const T s = cxform::sqrt(w.hi);
-    const dd<T> s2 = two_prod(s, s);
+    const dd<T> s2 = two_prod<T, Fused>(s, s);
     return fast_two_sum(s, (((w.hi - s2.hi) - s2.lo) + w.lo) / (T(2) * s));
 }
 
@@ -117,6 +117,7 @@ template <class T>
 inline constexpr T atan_tiny = digits<T> == 53 ? T(0x1p-27) : digits<T> == 64 ? T(0x1p-33L) : T(0x1p-58L);
 
 template <class T>
+    requires(!std::is_same_v<T, double>)
 constexpr T atan_impl(T x) noexcept {
     using C = trig_constants<T>;
     if (is_nan(x)) return std::numeric_limits<T>::quiet_NaN();
@@ -152,6 +153,7 @@ constexpr T atan2_special(T y, T x) noexcept {
 }
 
 template <class T>
+    requires(!std::is_same_v<T, double>)
 constexpr T atan2_impl(T y, T x) noexcept {
     using C = trig_constants<T>;
     constexpr T inf = std::numeric_limits<T>::infinity();
@@ -184,6 +186,7 @@ constexpr T atan2_impl(T y, T x) noexcept {
 /// that. Measured: `math_accuracy --atan-fast-error` (docs/math.md).
 inline constexpr double atan_fast_bound = 0x1p-68;
 
+template <bool Fused = CXFORM_DETAIL_FUSED_DEFAULT>
 constexpr double atan_impl(double x) noexcept {
     if (is_nan(x)) return std::numeric_limits<double>::quiet_NaN();
     const double ax = x < 0.0 ? -x : x;
@@ -191,8 +194,8 @@ constexpr double atan_impl(double x) noexcept {
     // pi/2 - 1/x with 1/x below 2^-56 (1/16 ulp) beside pio2_lo (0.28 ulp): rounds to pio2_hi.
     if (ax > 0x1p56) return x < 0.0 ? -trig_constants<double>::pio2_hi : trig_constants<double>::pio2_hi;
     CXFORM_DETAIL_FOLDED(__builtin_atan, x)
-    const dd<double> a = ax <= 1.0 ? atan_table_kernel({ax, 0.0}, {1.0, 0.0})
-                                   : octant_angle(atan_table_kernel({1.0, 0.0}, {ax, 0.0}), 1, true);
+    const dd<double> a = ax <= 1.0 ? atan_table_kernel<Fused>({ax, 0.0}, {1.0, 0.0})
+                                   : octant_angle(atan_table_kernel<Fused>({1.0, 0.0}, {ax, 0.0}), 1, true);
     const double r = CXFORM_DETAIL_ROUNDS_CLEARLY(a, atan_fast_bound) ? a.hi + a.lo
                    : ax <= 1.0 ? inverse_trig_accurate(to_wide(ax), wide_one, 0, false)
                                : inverse_trig_accurate(wide_one, to_wide(ax), 1, true);
@@ -214,6 +217,7 @@ constexpr double atan_of_tiny_quotient(double y, double x) noexcept {
     return midpoint ? q - std::numeric_limits<double>::denorm_min() : q;
 }
 
+template <bool Fused = CXFORM_DETAIL_FUSED_DEFAULT>
 constexpr double atan2_impl(double y, double x) noexcept {
     using C = trig_constants<double>;
     constexpr double inf = std::numeric_limits<double>::infinity();
@@ -237,7 +241,7 @@ constexpr double atan2_impl(double y, double x) noexcept {
         const double xs = scaled ? scale_by_pow2(ax, -exponent_of(ax)) : ax,
                      ys = scaled ? scale_by_pow2(ay, -exponent_of(ax)) : ay;
         const atan2_octant o = octant_of(ys, xs, xneg);
-        const dd<double> a = octant_angle(atan_table_kernel({o.n, 0.0}, {o.d, 0.0}), o.m, o.minus);
+        const dd<double> a = octant_angle(atan_table_kernel<Fused>({o.n, 0.0}, {o.d, 0.0}), o.m, o.minus);
         r = CXFORM_DETAIL_ROUNDS_CLEARLY(a, atan_fast_bound)
                 ? a.hi + a.lo
                 : inverse_trig_accurate(to_wide(o.n), to_wide(o.d), o.m, o.minus);
@@ -245,6 +249,7 @@ constexpr double atan2_impl(double y, double x) noexcept {
     return yneg ? -r : r;
 }
 
+template <bool Fused = CXFORM_DETAIL_FUSED_DEFAULT>
 constexpr double asin_impl(double x) noexcept {
     if (!(x >= -1.0 && x <= 1.0)) return std::numeric_limits<double>::quiet_NaN();
     const double ax = x < 0.0 ? -x : x;
@@ -253,10 +258,10 @@ constexpr double asin_impl(double x) noexcept {
     double r = trig_constants<double>::pio2_hi;
     if (!exactly_equal(ax, 1.0)) {
         // asin x = atan(x / s), s = sqrt(1 - x^2); pi/2 - atan(s / x) above the diagonal.
-        const dd<double> s = sqrt_one_minus_square(ax);
+        const dd<double> s = sqrt_one_minus_square<double, Fused>(ax);
         const bool steep = ax > s.hi;
-        const dd<double> a = steep ? octant_angle(atan_table_kernel(s, {ax, 0.0}), 1, true)
-                                   : atan_table_kernel({ax, 0.0}, s);
+        const dd<double> a = steep ? octant_angle(atan_table_kernel<Fused>(s, {ax, 0.0}), 1, true)
+                                   : atan_table_kernel<Fused>({ax, 0.0}, s);
         r = CXFORM_DETAIL_ROUNDS_CLEARLY(a, atan_fast_bound)
                 ? a.hi + a.lo
                 : steep ? inverse_trig_accurate(wide_sqrt_one_minus_square(ax, s.hi), to_wide(ax), 1, true)
@@ -265,6 +270,7 @@ constexpr double asin_impl(double x) noexcept {
     return x < 0.0 ? -r : r;
 }
 
+template <bool Fused = CXFORM_DETAIL_FUSED_DEFAULT>
 constexpr double acos_impl(double x) noexcept {
     if (!(x >= -1.0 && x <= 1.0)) return std::numeric_limits<double>::quiet_NaN();
     if (exactly_equal(x, 1.0)) return 0.0;
@@ -274,12 +280,12 @@ constexpr double acos_impl(double x) noexcept {
     // acos x = pi - acos |x| for x < 0. Below 2^-60, atan(|x| / s) is |x| to 2^-120.
     const bool xneg = x < 0.0;
     const double ax = xneg ? -x : x;
-    const dd<double> s = sqrt_one_minus_square(ax);
+    const dd<double> s = sqrt_one_minus_square<double, Fused>(ax);
     const bool flat = s.hi <= ax, minus = flat ? xneg : !xneg;
     const int m = flat ? (xneg ? 2 : 0) : 1;
-    const dd<double> a = octant_angle(flat ? atan_table_kernel(s, {ax, 0.0})
+    const dd<double> a = octant_angle(flat ? atan_table_kernel<Fused>(s, {ax, 0.0})
                                       : ax < 0x1p-60 ? dd<double>{ax, 0.0}
-                                                     : atan_table_kernel({ax, 0.0}, s),
+                                                     : atan_table_kernel<Fused>({ax, 0.0}, s),
                                       m, minus);
     return CXFORM_DETAIL_ROUNDS_CLEARLY(a, atan_fast_bound) ? a.hi + a.lo
            : flat ? inverse_trig_accurate(wide_sqrt_one_minus_square(ax, s.hi), to_wide(ax), m, minus)
@@ -331,6 +337,7 @@ constexpr float atan2_float(float yf, float xf) noexcept {
 }
 
 template <class T>
+    requires(!std::is_same_v<T, double>)
 constexpr T asin_impl(T x) noexcept {
     using C = trig_constants<T>;
     if (!(x >= T(-1) && x <= T(1))) return std::numeric_limits<T>::quiet_NaN();
@@ -347,6 +354,7 @@ constexpr T asin_impl(T x) noexcept {
 }
 
 template <class T>
+    requires(!std::is_same_v<T, double>)
 constexpr T acos_impl(T x) noexcept {
     using C = trig_constants<T>;
     if (!(x >= T(-1) && x <= T(1))) return std::numeric_limits<T>::quiet_NaN();
@@ -561,6 +569,17 @@ CXFORM_DETAIL_FMA_CLONE float atan2_float_fused(float y, float x) noexcept {
 }
 #endif
 
+#if CXFORM_DETAIL_DOUBLE_FMA_DISPATCH
+// The correctly rounded double functions compiled for FMA (CXFORM_DETAIL_FMA_CLONE_FLAT): their
+// exact product errors fused, the same values.
+CXFORM_DETAIL_FMA_CLONE_FLAT double atan_double_fused(double x) noexcept { return atan_impl<true>(x); }
+CXFORM_DETAIL_FMA_CLONE_FLAT double atan2_double_fused(double y, double x) noexcept {
+    return atan2_impl<true>(y, x);
+}
+CXFORM_DETAIL_FMA_CLONE_FLAT double asin_double_fused(double x) noexcept { return asin_impl<true>(x); }
+CXFORM_DETAIL_FMA_CLONE_FLAT double acos_double_fused(double x) noexcept { return acos_impl<true>(x); }
+#endif
+
 }  // namespace detail
 
 /// atan x in radians, in [-pi/2, pi/2]. float: correctly rounded (evaluated in double, rounded
@@ -574,7 +593,8 @@ template <ieee_floating T>
 [[nodiscard]] constexpr T atan(T x) noexcept {
     // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
     if constexpr (std::is_same_v<T, detail::eval_t<T>>)
-        return detail::atan_impl(x);
+        return CXFORM_DETAIL_DOUBLE_FUSED_OR(T, detail::atan_double_fused(static_cast<double>(x)),
+                                             detail::atan_impl(x));
     else if constexpr (std::is_same_v<T, float>) {
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::atan_float_int(x);
@@ -602,7 +622,9 @@ template <ieee_floating T>
 [[nodiscard]] constexpr T atan2(T y, T x) noexcept {
     // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
     if constexpr (std::is_same_v<T, detail::eval_t<T>>)
-        return detail::atan2_impl(y, x);
+        return CXFORM_DETAIL_DOUBLE_FUSED_OR(
+            T, detail::atan2_double_fused(static_cast<double>(y), static_cast<double>(x)),
+            detail::atan2_impl(y, x));
     else if constexpr (std::is_same_v<T, float>) {
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::atan2_float_int(y, x);
@@ -624,7 +646,8 @@ template <ieee_floating T>
 [[nodiscard]] constexpr T asin(T x) noexcept {
     // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
     if constexpr (std::is_same_v<T, detail::eval_t<T>>)
-        return detail::asin_impl(x);
+        return CXFORM_DETAIL_DOUBLE_FUSED_OR(T, detail::asin_double_fused(static_cast<double>(x)),
+                                             detail::asin_impl(x));
     else if constexpr (std::is_same_v<T, float>) {
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::asin_float_int(x);
@@ -647,7 +670,8 @@ template <ieee_floating T>
 [[nodiscard]] constexpr T acos(T x) noexcept {
     // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
     if constexpr (std::is_same_v<T, detail::eval_t<T>>)
-        return detail::acos_impl(x);
+        return CXFORM_DETAIL_DOUBLE_FUSED_OR(T, detail::acos_double_fused(static_cast<double>(x)),
+                                             detail::acos_impl(x));
     else if constexpr (std::is_same_v<T, float>) {
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::acos_float_int(x);

@@ -82,6 +82,7 @@ constexpr T cos_impl(T x) noexcept {
 }
 
 template <class T>
+    requires(!std::is_same_v<T, double>)
 constexpr T tan_impl(T x) noexcept {
     constexpr T max = (std::numeric_limits<T>::max)();
     if (!(x <= max && x >= -max)) return std::numeric_limits<T>::quiet_NaN();
@@ -127,9 +128,10 @@ inline constexpr double tan_fast_bound = 0x1p-67;
                                     : reduce_huge(ax))
 
 /// tan of q pi/2 + hi + lo from the table kernels: s/c or -c/s divided in double-double.
+template <bool Fused = CXFORM_DETAIL_FUSED_DEFAULT>
 constexpr dd<double> tan_table(int q, double hi, double lo) noexcept {
     const sin_cos_dd k = sin_cos_table_pair(hi, lo);
-    return (q & 1) ? dd_div(-k.cos, k.sin) : dd_div(k.sin, k.cos);
+    return (q & 1) ? dd_div<double, Fused>(-k.cos, k.sin) : dd_div<double, Fused>(k.sin, k.cos);
 }
 
 constexpr double sin_impl(double x) noexcept {
@@ -155,13 +157,14 @@ constexpr double cos_impl(double x) noexcept {
                                                               : trig_accurate(x, trig_fn::cos);
 }
 
+template <bool Fused = CXFORM_DETAIL_FUSED_DEFAULT>
 constexpr double tan_impl(double x) noexcept {
     const double ax = x < 0.0 ? -x : x;
     if (!(ax <= (std::numeric_limits<double>::max)()) || ax < trig_tiny<double>)
         return ax < trig_tiny<double> ? x : std::numeric_limits<double>::quiet_NaN();
     CXFORM_DETAIL_FOLDED(__builtin_tan, x)
     const reduced<double> r = CXFORM_DETAIL_REDUCED(ax);
-    const dd<double> t = tan_table(r.q, r.hi, r.lo);
+    const dd<double> t = tan_table<Fused>(r.q, r.hi, r.lo);
     return CXFORM_DETAIL_ROUNDS_CLEARLY(t, tan_fast_bound)
                ? (x < 0.0 ? -(t.hi + t.lo) : t.hi + t.lo)
                : trig_accurate(x, trig_fn::tan);
@@ -355,6 +358,14 @@ CXFORM_DETAIL_FMA_CLONE sincos_result<float> sincos_float_fused(float x) noexcep
 }
 #endif
 
+#if CXFORM_DETAIL_DOUBLE_FMA_DISPATCH
+// The correctly rounded double functions compiled for FMA (CXFORM_DETAIL_FMA_CLONE_FLAT): tan's
+// exact product errors fused, the same values; sin and cos gain the three-operand forms only.
+CXFORM_DETAIL_FMA_CLONE_FLAT double sin_double_fused(double x) noexcept { return sin_impl(x); }
+CXFORM_DETAIL_FMA_CLONE_FLAT double cos_double_fused(double x) noexcept { return cos_impl(x); }
+CXFORM_DETAIL_FMA_CLONE_FLAT double tan_double_fused(double x) noexcept { return tan_impl<true>(x); }
+#endif
+
 }  // namespace detail
 
 /// sin x, x in radians. float: correctly rounded (evaluated in double and rounded once, with
@@ -370,7 +381,8 @@ template <ieee_floating T>
 [[nodiscard]] constexpr T sin(T x) noexcept {
     // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
     if constexpr (std::is_same_v<T, detail::eval_t<T>>)
-        return detail::sin_impl(x);
+        return CXFORM_DETAIL_DOUBLE_FUSED_OR(T, detail::sin_double_fused(static_cast<double>(x)),
+                                             detail::sin_impl(x));
     else if constexpr (std::is_same_v<T, float>) {
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::sin_float_int(x);
@@ -393,7 +405,8 @@ template <ieee_floating T>
 [[nodiscard]] constexpr T cos(T x) noexcept {
     // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
     if constexpr (std::is_same_v<T, detail::eval_t<T>>)
-        return detail::cos_impl(x);
+        return CXFORM_DETAIL_DOUBLE_FUSED_OR(T, detail::cos_double_fused(static_cast<double>(x)),
+                                             detail::cos_impl(x));
     else if constexpr (std::is_same_v<T, float>) {
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::cos_float_int(x);
@@ -416,7 +429,8 @@ template <ieee_floating T>
 [[nodiscard]] constexpr T tan(T x) noexcept {
     // Unbraced, double first: the double path costs Clang the two constexpr steps it always did.
     if constexpr (std::is_same_v<T, detail::eval_t<T>>)
-        return detail::tan_impl(x);
+        return CXFORM_DETAIL_DOUBLE_FUSED_OR(T, detail::tan_double_fused(static_cast<double>(x)),
+                                             detail::tan_impl(x));
     else if constexpr (std::is_same_v<T, float>) {
 #if CXFORM_DETAIL_FLOAT_TRIG_IN_INTEGERS
         if (!__builtin_is_constant_evaluated()) return detail::tan_float_int(x);

@@ -24,7 +24,7 @@ namespace cxform::detail {
 /// With c = k/256 nearest n.hi / d.hi (within 2^-9 (1 + 2^-40)) and atan c from atan_table
 /// (hi + lo, 2^-106), atan(n/d) = atan c + atan t, t = (n - c d) / (d + c n), |t| <= 2^-9: c d
 /// and c n are exact (c has at most 9 bits, so c times each Veltkamp half of d.hi is exact; or
-/// the fused multiply-add, CXFORM_DETAIL_PRODUCT_ERROR: the same value),
+/// the fused multiply-add when `Fused`, CXFORM_DETAIL_PRODUCT_ERROR: the same value),
 /// n.hi - c d.hi exactly (two_sum) plus the small terms, renormalised; t in double-double from
 /// one division (the quotient's remainder formed exactly, Dekker), within 2^-100 of the result.
 /// atan t = t + t^3 (-1/3 + z/5 - z^2/7) (z = t^2), the cubic part p evaluated at t.hi in double:
@@ -33,6 +33,7 @@ namespace cxform::detail {
 /// 3 2^-53 of p): 2^-69.63. The low part's three sums (each below 2^-53 of 2^-19.6 |result|):
 /// 2^-71.0; the truncation 2^-75.1; the table and t: 2^-100. Total below 2^-69.1. Measured
 /// (math_accuracy --atan-fast-error): docs/math.md.
+template <bool Fused = CXFORM_DETAIL_FUSED_DEFAULT>
 constexpr dd<double> atan_table_kernel(dd<double> n, dd<double> d) noexcept {
     const double inv_d = 1.0 / d.hi,
         fk = static_cast<double>(static_cast<int>(CXFORM_MUL(n.hi, inv_d) * 256.0 + 0.5)),
@@ -40,9 +41,9 @@ constexpr dd<double> atan_table_kernel(dd<double> n, dd<double> d) noexcept {
         td = CXFORM_MUL(134217729.0, d.hi), dh = td - (td - d.hi),
         tn = CXFORM_MUL(134217729.0, n.hi), nh = tn - (tn - n.hi),
         cd = CXFORM_MUL(c, d.hi),
-        cd_lo = CXFORM_DETAIL_PRODUCT_ERROR(c, d.hi, cd, (CXFORM_MUL(c, dh) - cd) + CXFORM_MUL(c, d.hi - dh)),
+        cd_lo = CXFORM_DETAIL_PRODUCT_ERROR(Fused, c, d.hi, cd, (CXFORM_MUL(c, dh) - cd) + CXFORM_MUL(c, d.hi - dh)),
         cn = CXFORM_MUL(c, n.hi),
-        cn_lo = CXFORM_DETAIL_PRODUCT_ERROR(c, n.hi, cn, (CXFORM_MUL(c, nh) - cn) + CXFORM_MUL(c, n.hi - nh)),
+        cn_lo = CXFORM_DETAIL_PRODUCT_ERROR(Fused, c, n.hi, cn, (CXFORM_MUL(c, nh) - cn) + CXFORM_MUL(c, n.hi - nh)),
         // a = n - c d: n.hi - cd exactly (two_sum), the small rest added and renormalised.
         u = n.hi - cd, ub = u - n.hi, u_lo = (n.hi - (u - ub)) + (-cd - ub),
         rest = u_lo + ((n.lo - cd_lo) - CXFORM_MUL(c, d.lo)),
@@ -54,7 +55,7 @@ constexpr dd<double> atan_table_kernel(dd<double> n, dd<double> d) noexcept {
         tq = CXFORM_MUL(134217729.0, q), qh = tq - (tq - q), ql = q - qh,
         tb = CXFORM_MUL(134217729.0, b), bh = tb - (tb - b), bl = b - bh,
         qb = CXFORM_MUL(q, b),
-        qb_lo = CXFORM_DETAIL_PRODUCT_ERROR(q, b, qb, ((CXFORM_MUL(qh, bh) - qb) + CXFORM_MUL(qh, bl) +
+        qb_lo = CXFORM_DETAIL_PRODUCT_ERROR(Fused, q, b, qb, ((CXFORM_MUL(qh, bh) - qb) + CXFORM_MUL(qh, bl) +
                                                        CXFORM_MUL(ql, bh)) + CXFORM_MUL(ql, bl)),
         rq = CXFORM_MUL((((a - qb) - qb_lo) + a_lo) - CXFORM_MUL(q, b_lo), inv),
         t = q + rq, t_lo = rq - (t - q),

@@ -95,7 +95,18 @@ template <class T>
 // test reads "no FMA": the separate path, the same bits. Define CXFORM_NO_FMA_DISPATCH to
 // compile the clones out (freestanding x86-64 builds without libgcc's __cpu_model).
 // CXFORM_DETAIL_FUSED_OR(fused, separate): the clone's call where there is dispatch and the CPU
-// has FMA, else `separate` (the evaluation as the build compiles it).
+// has FMA, else `separate` (the evaluation as the build compiles it). The correctly rounded
+// double functions have clones too (CXFORM_DETAIL_FMA_CLONE_FLAT: the whole function inlined
+// into it but its cold accurate path, so that all of it is compiled for FMA): there the exact
+// product errors are fused multiply-adds (`Fused` below), the same values as Dekker's splits,
+// so every intermediate value is the same. CXFORM_DETAIL_DOUBLE_FUSED_OR(T, fused, impl) takes
+// the clone for T = double at run time where the CPU has FMA, else `impl`, in one expression
+// (no constexpr step more for Clang). GCC only (CXFORM_DETAIL_DOUBLE_FMA_DISPATCH): Clang 14's
+// flatten leaves the kernels out of line, compiled without FMA (calls to the C library's fma),
+// and with them forced inline, Clang's -funsafe-math-optimizations (no macro to stop the build
+// on) let its back end re-associate the double-double sums (tests/determinism: other bits on
+// x86-64 and AArch64). The float clones keep the bits on Clang too (any evaluation within the
+// bound gives the same float).
 #if !defined(CXFORM_NO_FMA_DISPATCH) && !CXFORM_DETAIL_FAST_FMA && defined(__x86_64__) && \
     defined(__GNUC__) && __STDC_HOSTED__ && !defined(__FAST_MATH__)
 #  define CXFORM_DETAIL_FMA_DISPATCH 1
@@ -106,18 +117,28 @@ template <class T>
 #  define CXFORM_DETAIL_FMA_DISPATCH 0
 #  define CXFORM_DETAIL_FUSED_OR(fused, separate) (separate)
 #endif
+#if CXFORM_DETAIL_FMA_DISPATCH && !defined(__clang__)
+#  define CXFORM_DETAIL_DOUBLE_FMA_DISPATCH 1
+#  define CXFORM_DETAIL_FMA_CLONE_FLAT [[gnu::target("fma"), gnu::noinline, gnu::flatten]] inline
+#  define CXFORM_DETAIL_DOUBLE_FUSED_OR(T, fused, impl)                                          \
+      (std::is_same_v<T, double> && !__builtin_is_constant_evaluated() && CXFORM_DETAIL_CPU_HAS_FMA() \
+           ? static_cast<T>(fused)                                                              \
+           : (impl))
+#else
+#  define CXFORM_DETAIL_DOUBLE_FMA_DISPATCH 0
+#  define CXFORM_DETAIL_DOUBLE_FUSED_OR(T, fused, impl) (impl)
+#endif
 
 /// a * b - p for doubles a, b and p = a * b rounded, exactly (two_prod's precondition): the fused
-/// multiply-add (fused_product_error) at run time where it is an instruction, else `splits` (the
-/// same value by exact split products). A macro, so that the constant evaluator meets only
-/// `splits`.
-#if CXFORM_DETAIL_FAST_FMA
-#  define CXFORM_DETAIL_PRODUCT_ERROR(a, b, p, splits)                                     \
-      (__builtin_is_constant_evaluated() ? (splits)                                          \
-                                         : ::cxform::detail::fused_product_error((a), (b), (p)))
-#else
-#  define CXFORM_DETAIL_PRODUCT_ERROR(a, b, p, splits) (splits)
-#endif
+/// multiply-add (fused_product_error) at run time where `fused` (a constant: the code is
+/// compiled for FMA, CXFORM_DETAIL_FAST_FMA or an FMA clone), else `splits` (the same value by
+/// exact split products). A macro, so that the constant evaluator meets only `splits`.
+#define CXFORM_DETAIL_PRODUCT_ERROR(fused, a, b, p, splits)                                     \
+    ((fused) && !__builtin_is_constant_evaluated() ? ::cxform::detail::fused_product_error((a), (b), (p)) \
+                                                   : (splits))
+
+/// The default of the `Fused` parameters below: whether the build itself has FMA.
+#define CXFORM_DETAIL_FUSED_DEFAULT (CXFORM_DETAIL_FAST_FMA != 0)
 
 namespace cxform::detail {
 
@@ -146,9 +167,9 @@ template <bool Fused>
 }
 
 /// a * b = p + e exactly (Dekker/Veltkamp split; for double at run time the fused multiply-add
-/// where it is an instruction, CXFORM_DETAIL_FAST_FMA: the same e).
+/// when `Fused`, the code being compiled for FMA: the same e).
 /// Precondition: |a|, |b| well inside the range (no overflow of a * 2^ceil(p/2), no underflow).
-template <class T>
+template <class T, bool Fused = CXFORM_DETAIL_FUSED_DEFAULT>
 [[nodiscard]] constexpr dd<T> two_prod(T a, T b) noexcept {
     constexpr T splitter = T((std::uint64_t(1) << ((digits<T> + 1) / 2)) + 1);
     const T ta = CXFORM_MUL(splitter, a);
@@ -157,18 +178,17 @@ template <class T>
     const T bh = tb - (tb - b), bl = b - bh;
     const T p = CXFORM_MUL(a, b);
     // One return statement either way: no constexpr step more for Clang.
-    return {p, std::is_same_v<T, double> && CXFORM_DETAIL_FAST_FMA &&
-                       !__builtin_is_constant_evaluated()
+    return {p, std::is_same_v<T, double> && Fused && !__builtin_is_constant_evaluated()
                    ? fused_product_error(a, b, p)
                    : ((CXFORM_MUL(ah, bh) - p) + CXFORM_MUL(ah, bl) + CXFORM_MUL(al, bh)) +
                          CXFORM_MUL(al, bl)};
 }
 
 /// (a.hi + a.lo) / (b.hi + b.lo) as a dd, relative error about 2^(-2p+2).
-template <class T>
+template <class T, bool Fused = CXFORM_DETAIL_FUSED_DEFAULT>
 [[nodiscard]] constexpr dd<T> dd_div(dd<T> a, dd<T> b) noexcept {
     const T q = a.hi / b.hi;
-    const dd<T> qb = two_prod(q, b.hi);
+    const dd<T> qb = two_prod<T, Fused>(q, b.hi);
     const T r = (((a.hi - qb.hi) - qb.lo) + a.lo) - CXFORM_MUL(q, b.lo);
     return fast_two_sum(q, r / (b.hi + b.lo));
 }

@@ -89,7 +89,7 @@ inline constexpr wide_float wide_pio2{{(std::uint64_t(pio2_bits192[0]) << 32) | 
 
 /// sqrt(1 - x^2) for 0 <= x < 1 in wide_float (1 - x^2 exact but below 2^-191; wide_sqrt from
 /// the fast path's double value s0), within 2^-185.
-[[nodiscard]] constexpr wide_float wide_sqrt_one_minus_square(double x, double s0) noexcept {
+[[nodiscard, gnu::noinline, gnu::cold]] constexpr wide_float wide_sqrt_one_minus_square(double x, double s0) noexcept {
     const wide_float w = to_wide(x);
     return wide_sqrt(wide_one - w * w, 1.0 / s0);
 }
