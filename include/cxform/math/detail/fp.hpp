@@ -178,10 +178,9 @@ template <class T, bool Fused = CXFORM_DETAIL_FUSED_DEFAULT>
     const T bh = tb - (tb - b), bl = b - bh;
     const T p = CXFORM_MUL(a, b);
     // One return statement either way: no constexpr step more for Clang.
-    return {p, std::is_same_v<T, double> && Fused && !__builtin_is_constant_evaluated()
-                   ? fused_product_error(a, b, p)
-                   : ((CXFORM_MUL(ah, bh) - p) + CXFORM_MUL(ah, bl) + CXFORM_MUL(al, bh)) +
-                         CXFORM_MUL(al, bl)};
+    return {p, CXFORM_DETAIL_PRODUCT_ERROR((std::is_same_v<T, double> && Fused), a, b, p,
+                                           ((CXFORM_MUL(ah, bh) - p) + CXFORM_MUL(ah, bl) +
+                                            CXFORM_MUL(al, bh)) + CXFORM_MUL(al, bl))};
 }
 
 /// (a.hi + a.lo) / (b.hi + b.lo) as a dd, relative error about 2^(-2p+2).
