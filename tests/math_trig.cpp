@@ -130,11 +130,6 @@ std::vector<float> fast_path_inputs(float lo, float hi, const std::vector<double
     return in;
 }
 
-template <class T>
-std::uint32_t bits_of(T v) {
-    return std::bit_cast<std::uint32_t>(v);
-}
-
 // Every input's float from `fast` (a fast path, separate or fused) against the double path's
 // (`accurate`); `kernel` (x -> double) is the fast path's unrounded value, whose rounding test
 // must decide almost every input in `lo`..`hi` (else the comparison would test the fallback).
@@ -145,7 +140,7 @@ void check_fast_path(const char* what, const std::vector<float>& in, float lo, f
     long differ = 0, in_range = 0, decided = 0;
     for (const float x : in) {
         const float want = accurate(x), got = fast(x);
-        if (bits_of(got) != bits_of(want) && !(std::isnan(got) && std::isnan(want))) {
+        if (!same_bits(got, want)) {
             if (++differ <= 5) UNSCOPED_INFO("x = " << double(x) << ": " << double(got) << " vs " << double(want));
         }
         if (std::fabs(x) >= lo && std::fabs(x) <= hi) {
@@ -219,25 +214,24 @@ TEST_CASE("math: float fast paths, separate and fused, give the double path's fl
                      asin_acos_float_in_double<true>(x, true));
 #undef CXFORM_TEST_FAST
     // sincos: both halves; atan2: each float of atan_in over 1 and over a random float.
-    const auto sincos_bits = [](cxform::sincos_result<float> r) {
-        return (std::uint64_t{bits_of(r.sin)} << 32) | bits_of(r.cos);
+    const auto same_pair = [](cxform::sincos_result<float> a, cxform::sincos_result<float> b) {
+        return same_bits(a.sin, b.sin) && same_bits(a.cos, b.cos);
     };
     long differ = 0;
     auto rng = cxform_test::make_rng(7);
     for (const float x : trig_in) {
-        const auto want = sincos_bits(sincos_float_accurate(x));
-        differ += sincos_bits(sincos_float_fast<false>(x)) != want;
-        differ += sincos_bits(sincos_float_fast<true>(x)) != want;
-        differ += sincos_bits(cxform::sincos(x)) != want;
+        const auto want = sincos_float_accurate(x);
+        differ += !same_pair(sincos_float_fast<false>(x), want);
+        differ += !same_pair(sincos_float_fast<true>(x), want);
+        differ += !same_pair(cxform::sincos(x), want);
     }
     for (const float x : atan_in) {
         const float y = std::bit_cast<float>(static_cast<std::uint32_t>(rng()) & 0x7fffffffu) *
                         (x < 0 ? -1.0f : 1.0f);
         for (const auto& [n, d] : {std::pair{x, 1.0f}, std::pair{1.0f, x}, std::pair{y, x}}) {
             const float want = atan2_float(n, d);
-            const auto same = [&](float got) { return bits_of(got) == bits_of(want) || (std::isnan(got) && std::isnan(want)); };
-            differ += !same(atan2_float_fast<false>(n, d)) + !same(atan2_float_fast<true>(n, d)) +
-                      !same(cxform::atan2(n, d));
+            differ += !same_bits(atan2_float_fast<false>(n, d), want) +
+                      !same_bits(atan2_float_fast<true>(n, d), want) + !same_bits(cxform::atan2(n, d), want);
         }
     }
     CHECK(differ == 0);
@@ -257,10 +251,7 @@ TEST_CASE("math: double paths with fused product errors give the same values", "
     // FMA clones where the CPU has FMA (CXFORM_DETAIL_FMA_DISPATCH), against the separate impls.
     using namespace cxform::detail;
     auto rng = cxform_test::make_rng(20261223);
-    const auto same = [](double a, double b) {
-        return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) || (std::isnan(a) && std::isnan(b));
-    };
-    const auto same_dd = [&](dd<double> a, dd<double> b) { return same(a.hi, b.hi) && same(a.lo, b.lo); };
+    const auto same_dd = [](dd<double> a, dd<double> b) { return same_bits(a.hi, b.hi) && same_bits(a.lo, b.lo); };
     std::uniform_real_distribution<double> unit(0.0, 1.0), wide(-8.0, 8.0);
     long kernels = 0, functions = 0;
     for (int i = 0; i < 20000; ++i) {
@@ -272,12 +263,12 @@ TEST_CASE("math: double paths with fused product errors give the same values", "
         kernels += !same_dd(atan_table_kernel<true>({n, 0.0}, {d, 0.0}), atan_table_kernel<false>({n, 0.0}, {d, 0.0}));
         kernels += !same_dd(sqrt_one_minus_square<double, true>(u), sqrt_one_minus_square<double, false>(u));
         for (const double x : {w, u, any}) {
-            functions += !same(cxform::tan(x), tan_impl<false>(x)) + !same(cxform::atan(x), atan_impl<false>(x)) +
-                         !same(cxform::asin(x), asin_impl<false>(x)) + !same(cxform::acos(x), acos_impl<false>(x)) +
-                         !same(cxform::atan2(x, w), atan2_impl<false>(x, w)) + !same(cxform::sin(x), sin_impl(x)) +
-                         !same(cxform::cos(x), cos_impl(x));
-            functions += !same(tan_impl<true>(x), tan_impl<false>(x)) + !same(atan_impl<true>(x), atan_impl<false>(x)) +
-                         !same(asin_impl<true>(x), asin_impl<false>(x)) + !same(atan2_impl<true>(x, w), atan2_impl<false>(x, w));
+            functions += !same_bits(cxform::tan(x), tan_impl<false>(x)) + !same_bits(cxform::atan(x), atan_impl<false>(x)) +
+                         !same_bits(cxform::asin(x), asin_impl<false>(x)) + !same_bits(cxform::acos(x), acos_impl<false>(x)) +
+                         !same_bits(cxform::atan2(x, w), atan2_impl<false>(x, w)) + !same_bits(cxform::sin(x), sin_impl(x)) +
+                         !same_bits(cxform::cos(x), cos_impl(x));
+            functions += !same_bits(tan_impl<true>(x), tan_impl<false>(x)) + !same_bits(atan_impl<true>(x), atan_impl<false>(x)) +
+                         !same_bits(asin_impl<true>(x), asin_impl<false>(x)) + !same_bits(atan2_impl<true>(x, w), atan2_impl<false>(x, w));
         }
     }
     CHECK(kernels == 0);
