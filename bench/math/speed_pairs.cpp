@@ -2,7 +2,7 @@
 // and double, throughput and latency, cxform and glibc on the same 4096 inputs in the same
 // process, in alternating order, 15 rounds; the figure of merit is the median over the rounds of
 // the per-round ratio cxform/glibc (the machines are noisy; a ratio within one round is not).
-//   throughput: sum of f(x_i) over the inputs (independent calls);
+//   throughput: f(x_i) stored for each input (independent calls);
 //   latency:    a dependent chain, each call's argument x_i + r * 0 waiting for the last result r
 //               (r * 0 is not folded: it is NaN for r = inf and -0 for r < 0).
 // usage: math_speed_pairs [rounds]   (bench/math/speed_pairs.sh builds it with GCC and Clang)
@@ -42,20 +42,28 @@ inputs<T> make_inputs(double lo, double hi) {
 
 volatile double sink;
 
-// Seconds per call of one timed run: throughput or latency.
+// Seconds per call of one timed run: throughput (each result stored, no dependence between the
+// calls) or latency. Not inlined, so that each function is timed by one copy of the loops
+// whatever the order of the pair. Measured with Clang 14, both matter: inlined into measure's two
+// orders, one copy of the latency loop kept the chain's value in a register and the other
+// stored and reloaded it every call (a store-to-load forwarding on the chain, ~1.7 ns a call,
+// for cxform only: the C library's loop was unrolled four times); and a sum of the results as
+// the throughput loop's accumulator was spilled around every call for one side (5.7 against
+// 3.2 ns a call) — the store to an array has no chain to spill.
 template <class T, class F>
-double time_run(const inputs<T>& in, F f, bool latency) {
+[[gnu::noinline]] double time_run(const inputs<T>& in, std::vector<T>& out, F f, bool latency) {
     const auto t0 = std::chrono::steady_clock::now();
-    T acc = 0;
     for (std::size_t p = 0; p < passes; ++p) {
         if (latency) {
-            for (std::size_t i = 0; i < n_inputs; ++i) acc = f(in.y[i], in.x[i] + acc * T(0));
+            T r = out[n_inputs - 1];
+            for (std::size_t i = 0; i < n_inputs; ++i) r = f(in.y[i], in.x[i] + r * T(0));
+            out[n_inputs - 1] = r;
         } else {
-            for (std::size_t i = 0; i < n_inputs; ++i) acc += f(in.y[i], in.x[i]);
+            for (std::size_t i = 0; i < n_inputs; ++i) out[i] = f(in.y[i], in.x[i]);
         }
     }
     const auto t1 = std::chrono::steady_clock::now();
-    sink = static_cast<double>(acc);
+    sink = static_cast<double>(out[0]) + static_cast<double>(out[n_inputs - 1]);
     return std::chrono::duration<double>(t1 - t0).count() / double(passes * n_inputs);
 }
 
@@ -71,16 +79,17 @@ struct pair_result {
 template <class T, class FC, class FS>
 pair_result measure(const inputs<T>& in, FC cx, FS libc, bool latency, int rounds) {
     std::vector<double> tc, ts, ratio;
-    time_run(in, cx, latency);  // warm up
-    time_run(in, libc, latency);
+    std::vector<T> out(n_inputs);
+    time_run(in, out, cx, latency);  // warm up
+    time_run(in, out, libc, latency);
     for (int r = 0; r < rounds; ++r) {
         double a, b;
         if (r % 2 == 0) {
-            a = time_run(in, cx, latency);
-            b = time_run(in, libc, latency);
+            a = time_run(in, out, cx, latency);
+            b = time_run(in, out, libc, latency);
         } else {
-            b = time_run(in, libc, latency);
-            a = time_run(in, cx, latency);
+            b = time_run(in, out, libc, latency);
+            a = time_run(in, out, cx, latency);
         }
         tc.push_back(a * 1e9);
         ts.push_back(b * 1e9);
