@@ -179,11 +179,12 @@ TEST_CASE("math: float fast paths, separate and fused, give the double path's fl
     // same values as the instruction), and as the FMA clone the public functions call where the
     // CPU has FMA (CXFORM_DETAIL_FMA_DISPATCH). Reference: the double path, rounded and corrected
     // (correctly rounded; tests/math_mpfr checks it against MPFR). Inputs near multiples of pi/32
-    // (the trig reduction's worst) and near (k + 1/2)/256 and its reciprocal (where the atan
-    // reduction's row depends on the reciprocal estimate).
+    // (the trig reduction's worst), near 2^12 (where it changes route) and near (k + 1/2)/256
+    // and its reciprocal (where the atan reduction's row depends on the reciprocal estimate).
     using namespace cxform::detail;
     std::vector<double> pi32, half256;
     for (double k = 1; k < 0x1p24; k = k * 1.37 + 1) pi32.push_back(k * 0x1.921fb54442d18p-4);
+    pi32.push_back(0x1p12);  // where reduce_pi32 changes from its float to its double route
     for (int k = 0; k < 256; ++k) {
         half256.push_back((k + 0.5) / 256);
         half256.push_back(256 / (k + 0.5));
@@ -199,13 +200,13 @@ TEST_CASE("math: float fast paths, separate and fused, give the double path's fl
                     [](float x) { return fn##_float_accurate(x); }, [](float x) { return kernel_fused; }); \
     check_fast_path(#fn " public", in, lo, hi, [](float x) { return cxform::fn(x); },                   \
                     [](float x) { return fn##_float_accurate(x); }, [](float x) { return kernel_sep; })
-    CXFORM_TEST_FAST(sin, trig_in, 0x1p-12f, trig_hi, sin_cos_pi32_in_double<false>(x).sin,
-                     sin_cos_pi32_in_double<true>(x).sin);
-    CXFORM_TEST_FAST(cos, trig_in, 0x1p-12f, trig_hi, sin_cos_pi32_in_double<false>(x).cos,
-                     sin_cos_pi32_in_double<true>(x).cos);
-    CXFORM_TEST_FAST(tan, trig_in, 0x1p-12f, trig_hi,
-                     sin_cos_pi32_in_double<false>(x).sin / sin_cos_pi32_in_double<false>(x).cos,
-                     sin_cos_pi32_in_double<true>(x).sin / sin_cos_pi32_in_double<true>(x).cos);
+#define CXFORM_TEST_ROW(fused, offset) \
+    sin_pi32_row<fused>(reduce_pi32<fused>(x).y, reduce_pi32<fused>(x).k + (offset))
+    CXFORM_TEST_FAST(sin, trig_in, 0x1p-12f, trig_hi, CXFORM_TEST_ROW(false, 0u), CXFORM_TEST_ROW(true, 0u));
+    CXFORM_TEST_FAST(cos, trig_in, 0x1p-12f, trig_hi, CXFORM_TEST_ROW(false, 16u), CXFORM_TEST_ROW(true, 16u));
+    CXFORM_TEST_FAST(tan, trig_in, 0x1p-12f, trig_hi, CXFORM_TEST_ROW(false, 0u) / CXFORM_TEST_ROW(false, 16u),
+                     CXFORM_TEST_ROW(true, 0u) / CXFORM_TEST_ROW(true, 16u));
+#undef CXFORM_TEST_ROW
     CXFORM_TEST_FAST(atan, atan_in, 0x1p-12f, 0x1p24f, atan_float_in_double<false>(x),
                      atan_float_in_double<true>(x));
     CXFORM_TEST_FAST(asin, asin_in, 0x1p-12f, inv_hi, asin_acos_float_in_double<false>(x, false),

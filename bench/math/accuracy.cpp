@@ -630,25 +630,27 @@ int trig_fast_error(long n) {
                    worst[2] < tan_fast_bound / 2 && worst_wide < 0x1p-182 ? 0 : 1;
 }
 
-// The float fast path of sin, cos, tan (trig.hpp, sin_cos_pi32_in_double), separate and fused:
-// every float x in [2^-12, medium_limit] reduced both ways (x = k pi/32 + y), with the smallest
-// |y| where k != 0 (where the reduction's absolute error matters most), and n random floats of
-// that range (uniform over the encodings) against MPFR: the largest relative errors of sin, cos
-// and tan, each way (bounds 2^-49.7 and 2^-48.6; the fused evaluation through the C library's
-// fma, the instruction's values). Exit status 0 only if they hold and no |y| is below 2^-36.
+// The float fast path of sin, cos, tan (trig.hpp, reduce_pi32 and sin_pi32_row), separate and
+// fused: every float x in [2^-12, medium_limit] reduced both ways (x = k pi/32 + y), with the
+// smallest |y| where k != 0 (where the reduction's absolute error matters most) and the largest
+// |y| (the polynomial's interval is |y| <= 0x1.96p-5), and n random floats of that range
+// (uniform over the encodings) against MPFR: the largest relative errors of sin, cos and tan,
+// each way (bounds 2^-50.1 and 2^-49.0; the fused evaluation through the C library's fma, the
+// instruction's values). Exit status 0 only if they hold, no |y| with k != 0 is below 2^-36 and
+// none is beyond 0x1.96p-5.
 int float_trig_fast(long n) {
     using namespace cxform::detail;
-    double min_y[2] = {1, 1};
+    double min_y[2] = {1, 1}, max_y[2] = {0, 0};
     float min_at[2] = {};
     for (std::uint32_t b = std::bit_cast<std::uint32_t>(0x1p-12f);; ++b) {
-        const double x = static_cast<double>(std::bit_cast<float>(b));
-        if (!(x <= medium_limit<double>)) break;
-        const double kd = CXFORM_DETAIL_NEAREST_INTEGER(double, x * thirtytwo_over_pi),
-                     y = std::fabs(((x - kd * pi32_1) - kd * pi32_2) - kd * pi32_3),
-                     kf = std::fma(x, thirtytwo_over_pi, round_magic<double>) - round_magic<double>,
-                     yf = std::fabs(std::fma(-kf, pi32_fused_1, x) - kf * pi32_fused_2);
-        if (kd >= 0.5 && y < min_y[0]) min_y[0] = y, min_at[0] = static_cast<float>(x);
-        if (kf >= 0.5 && yf < min_y[1]) min_y[1] = yf, min_at[1] = static_cast<float>(x);
+        const float x = std::bit_cast<float>(b);
+        if (!(static_cast<double>(x) <= medium_limit<double>)) break;
+        const pi32_reduction r[2] = {reduce_pi32<false>(x), reduce_pi32<true>(x)};
+        for (int fused = 0; fused < 2; ++fused) {
+            const double y = std::fabs(r[fused].y);
+            if (r[fused].k != 0 && y < min_y[fused]) min_y[fused] = y, min_at[fused] = x;
+            max_y[fused] = std::max(max_y[fused], y);
+        }
     }
     std::mt19937_64 g(20261221);
     double worst[2][3] = {};
@@ -657,12 +659,14 @@ int float_trig_fast(long n) {
     const std::uint32_t lo = std::bit_cast<std::uint32_t>(0x1p-12f),
                         hi = std::bit_cast<std::uint32_t>(static_cast<float>(medium_limit<double>)) - 1;
     for (long i = 0; i < n; ++i) {
-        const float xf = std::bit_cast<float>(lo + static_cast<std::uint32_t>(g() % (hi - lo)));
-        const double x = (i & 1) ? -static_cast<double>(xf) : static_cast<double>(xf);
+        const float xa = std::bit_cast<float>(lo + static_cast<std::uint32_t>(g() % (hi - lo))),
+                    xf = (i & 1) ? -xa : xa;
+        const double x = static_cast<double>(xf);
         for (int fused = 0; fused < 2; ++fused) {
-            const cxform::sincos_result<double> k =
-                fused ? sin_cos_pi32_in_double<true>(x) : sin_cos_pi32_in_double<false>(x);
-            const double got[3] = {k.sin, k.cos, k.sin / k.cos};
+            const pi32_reduction r = fused ? reduce_pi32<true>(xf) : reduce_pi32<false>(xf);
+            const double s = fused ? sin_pi32_row<true>(r.y, r.k) : sin_pi32_row<false>(r.y, r.k),
+                         c = fused ? sin_pi32_row<true>(r.y, r.k + 16u) : sin_pi32_row<false>(r.y, r.k + 16u);
+            const double got[3] = {s, c, s / c};
             for (int f = 0; f < 3; ++f) {
                 mpfr_set_d(t, x, MPFR_RNDN);
                 if (f == 0) mpfr_sin(e, t, MPFR_RNDN);
@@ -675,13 +679,13 @@ int float_trig_fast(long n) {
     mpfr_clears(e, t, static_cast<mpfr_ptr>(nullptr));
     bool ok = true;
     for (int fused = 0; fused < 2; ++fused) {
-        std::printf("float sin/cos/tan fast path, %s: smallest reduced |y| (k != 0) over every float 2^%.2f at %a; "
-                    "%ld random floats: max relative error sin 2^%.2f, cos 2^%.2f (bound 2^-49.7), tan 2^%.2f "
-                    "(bound 2^-48.6)\n", fused ? "fused" : "separate", std::log2(min_y[fused]),
-                    static_cast<double>(min_at[fused]), n, std::log2(worst[fused][0]), std::log2(worst[fused][1]),
-                    std::log2(worst[fused][2]));
-        ok = ok && min_y[fused] >= 0x1p-36 && worst[fused][0] < std::exp2(-49.7) &&
-             worst[fused][1] < std::exp2(-49.7) && worst[fused][2] < std::exp2(-48.6);
+        std::printf("float sin/cos/tan fast path, %s: reduced |y| over every float: smallest (k != 0) 2^%.2f at "
+                    "%a, largest 2^%.4f; %ld random floats: max relative error sin 2^%.2f, cos 2^%.2f (bound "
+                    "2^-50.1), tan 2^%.2f (bound 2^-49.0)\n", fused ? "fused" : "separate", std::log2(min_y[fused]),
+                    static_cast<double>(min_at[fused]), std::log2(max_y[fused]), n, std::log2(worst[fused][0]),
+                    std::log2(worst[fused][1]), std::log2(worst[fused][2]));
+        ok = ok && min_y[fused] >= 0x1p-36 && max_y[fused] <= 0x1.96p-5 && worst[fused][0] < std::exp2(-50.1) &&
+             worst[fused][1] < std::exp2(-50.1) && worst[fused][2] < std::exp2(-49.0);
     }
     return ok ? 0 : 1;
 }

@@ -184,16 +184,16 @@ def main():
         print(f"    {r},")
     print("};")
     print("inline constexpr int atan_eighths_exponent[8] = {" + ", ".join(exps) + "};")
-    # The float fast path of sin, cos, tan (trig.hpp, sin_cos_pi32_in_double): x = k pi/32 + y,
-    # with 32/pi, pi/32 in three pieces (28 + 28 bits: k pi32_1 and k pi32_2 exact for k < 2^25;
-    # the rest rounded) and sin, cos of k pi/32 for k = 0..63 as hi + lo (sin pi and cos pi/2
-    # come out exactly 0).
+    # The float fast path of sin, cos, tan (trig.hpp, reduce_pi32 and sin_pi32_poly): x = k pi/32
+    # + y, with 32/pi (double and float), pi/32 in three pieces (28 + 28 bits: k pi32_1 and
+    # k pi32_2 exact for k < 2^25; the rest rounded) or two (for fused multiply-adds).
     c1 = trunc_bits(PI / 32, 28)
     c2 = trunc_bits(PI / 32 - val(c1), 28)
     c3 = round_bits(PI / 32 - val(c1) - val(c2), 53)
-    print("\n// 32/pi, and pi/32 = pi32_1 + pi32_2 + pi32_3 (28, 28 and 53 bits; the first two truncated):")
-    print("// the float fast path's reduction.")
+    print("\n// 32/pi (double and float), and pi/32 = pi32_1 + pi32_2 + pi32_3 (28, 28 and 53 bits; the")
+    print("// first two truncated): the float fast path's reduction.")
     print(f"inline constexpr double thirtytwo_over_pi = {lit(round_bits(32 / PI, 53), '')};")
+    print(f"inline constexpr float thirtytwo_over_pi_float = {lit(round_bits(32 / PI, 24), 'f')};")
     for i, c in enumerate((c1, c2, c3), 1):
         print(f"inline constexpr double pi32_{i} = {lit(c, '')};")
     # With fused multiply-adds (the products exact inside them): pi/32 = pi32_fused_1 +
@@ -204,19 +204,52 @@ def main():
     print("// reduction with fused multiply-adds.")
     for i, c in enumerate((f1, f2), 1):
         print(f"inline constexpr double pi32_fused_{i} = {lit(c, '')};")
-    print("// sin(k pi/32), cos(k pi/32) for k = 0..63: {sin_hi, sin_lo, cos_hi, cos_lo}, hi rounded to")
-    print("// nearest and lo the rounded rest (|error| <= 2^-106 relative; exact zeros stay zero).")
-    print("inline constexpr double sin_cos_pi32[64][4] = {")
-    for k in range(64):
-        row = []
-        for v in (mpmath.sin(k * PI / 32), mpmath.cos(k * PI / 32)):
-            if abs(v) < mpmath.mpf(2) ** -1000:
-                row += ["0.0", "0.0"]
+    # sin(j pi/32 + y) = sum_i a_i y^i, |y| <= Y: the Taylor coefficients of degree 0..7 (S, C,
+    # -S/2, -C/6, ... with S, C = sin, cos(j pi/32)), the degree-8 term S y^8/8! economized into
+    # degrees 0, 2, 4, 6 by the Chebyshev polynomial T8 (y^8 = Y^8 (T8(y/Y) + 256 u^6 - 160 u^4
+    # + 32 u^2 - 1) / 128 with u = y/Y, |T8| <= 1 on [-Y, Y]), each rounded to double. The
+    # approximation's error (truncation, economization and the coefficients' roundings, exact
+    # evaluation) relative to sin(j pi/32 + y) is measured on 4001 points of [-Y, Y] per row
+    # (it is a smooth curve, the grid 500 times finer than its oscillations); where the row's
+    # sine has a zero (j = 0, 32) the relative error of the odd part is y^8/9! at most.
+    Y = mpmath.mpf(0x196) / 2 ** 13
+    fact = [mpmath.factorial(i) for i in range(9)]
+    cols = [[] for _ in range(8)]
+    worst = mpmath.mpf(0)
+    with mpmath.workprec(300):
+        for j in range(64):
+            S, C = mpmath.sin(j * PI / 32), mpmath.cos(j * PI / 32)
+            if abs(S) < mpmath.mpf(2) ** -200:
+                S = mpmath.mpf(0)
+            if abs(C) < mpmath.mpf(2) ** -200:
+                C = mpmath.mpf(0)
+            a = [(S if i % 2 == 0 else C) * (-1) ** (i // 2) / fact[i] for i in range(9)]
+            a[6] += a[8] * 2 * Y ** 2
+            a[4] -= a[8] * mpmath.mpf(5) / 4 * Y ** 4
+            a[2] += a[8] * Y ** 6 / 4
+            a[0] -= a[8] * Y ** 8 / 128
+            r = [round_bits(v, 53) for v in a[:8]]
+            for i in range(8):
+                cols[i].append(r[i])
+            if S == 0:
                 continue
-            hi = round_bits(v, 53)
-            lo = round_bits(v - val(hi), 53)
-            row += [lit(hi, ""), lit(lo, "")]
-        print("    {" + ", ".join(row) + "},")
+            for n in range(-2000, 2001):
+                y = Y * n / 2000
+                p = mpmath.mpf(0)
+                for i in range(7, -1, -1):
+                    p = p * y + val(r[i])
+                e = mpmath.sin(j * PI / 32 + y)
+                worst = max(worst, abs(p - e) / abs(e))
+    print("// sin(j pi/32 + y) ~ sum_i sin_pi32_poly[i][j] y^i for |y| <= 0x1.96p-5 = pi/64 (1 + 2^-6.7):")
+    print("// Taylor coefficients of degree 0..7 (sin, cos(j pi/32) times (-1)^(i/2) / i!), the degree-8 term")
+    print("// economized by T8 into degrees 0, 2, 4, 6, each rounded to double; within 2^%.2f relative" % float(mpmath.log(worst, 2)))
+    print("// (measured on 4001 points per row; at the zeros, j = 0 and 32, 2^-53.2: the remainder y^8 / 9!).")
+    print("inline constexpr double sin_pi32_poly[8][64] = {")
+    for i in range(8):
+        print("    {")
+        for j in range(0, 64, 4):
+            print("        " + ", ".join(lit(c, "") for c in cols[i][j:j + 4]) + ",")
+        print("    },")
     print("};")
     # The float fast path of asin and acos (inverse_trig.hpp, asin_series_in_double): a
     # polynomial P with z P(z) ~ asin(sqrt z) / sqrt z - 1 on [0, 1/4], the interpolant of

@@ -212,66 +212,14 @@ inline constexpr std::array<float_correction, 4> cos_float_corrections{{
 }};
 inline constexpr std::array<float_correction, 0> tan_float_corrections{};
 
-// float at run time where double arithmetic is in hardware: sin_cos_pi32_in_double below gives
-// sin and cos within 2^-49.7 (tan, their quotient, 2^-48.6); unless the result lies within 64
-// double ulps (2^-47 relative at least, over 2.8 times that) of a midpoint between two floats,
+// float at run time where double arithmetic is in hardware: reduce_pi32 and sin_pi32_row below
+// give sin and cos within 2^-50.1 (tan, their quotient, 2^-49.0); unless the result lies within
+// 64 double ulps (2^-47 relative at least, over 8 times that) of a midpoint between two floats,
 // rounding it gives the correctly rounded float, which the double path gives too (correctly
 // rounded, then corrected from its list): the same bits, so constant evaluation keeps the
 // double path alone. |x| < 2^-12, |x| > medium_limit, NaN, infinities and the undecided results
 // (about one in 2^22) take the double path. Checked on every input, with and without FMA:
 // bench/math/exhaustive_float.sh.
-
-/// sin x and cos x for a float x with 2^-12 <= |x| <= medium_limit<double>, in plain double,
-/// each within 2^-49.7 relative, with no branch on x and no division; separate products and
-/// sums, or fused multiply-adds when `Fused` (madd, math/detail/fp.hpp):
-/// - x = k pi/32 + y, k = round(x 32/pi) (|k| < 2^25; k mod 64 picks the table row). Separate:
-///   y = ((x - k pi32_1) - k pi32_2) - k pi32_3; the two products with the 28-bit pieces are
-///   exact, the first difference too (Sterbenz), then two roundings (2^-53 |y| each) and k
-///   pi32_3's and pi32_3's own (2^-89.4 absolute). Fused: y = fma(-k, pi32_fused_1, x) - k
-///   pi32_fused_2; the fma's exact value is y + k (pi/32 - pi32_fused_1), |k (...)| < 2^-33.9,
-///   then its rounding, the product's and the difference's, and k times the rest (2^-85).
-///   |y| <= pi/64 (1 + 2^-27). No float in the range comes closer to a nonzero multiple of pi/32
-///   than |y| = 2^-31.8 (x = 0x1.f9cbe2p+3: every one checked, `math_accuracy
-///   --float-trig-fast`), so y is within 2^-51.9 relative separate, 2^-51.4 fused (k = 0: y = x
-///   exactly).
-/// - With z = y^2, sin y = y + y z Ps(z), Ps = s3 + z s5 + z^2 (s7 + z s9) (truncation 2^-68.7),
-///   and cos y - 1 = z Pc(z), Pc = -1/2 + z c4 + z^2 (c6 + z c8) (truncation 2^-65.3 absolute),
-///   Taylor coefficients rounded once, in Estrin's scheme.
-/// - (S, C) = sin, cos of k pi/32 (sin_cos_pi32: hi + lo). sin x = ((S + C y) + (S z) Pc) +
-///   ((C y z) Ps + S_lo), cos x = ((C - S y) + (C z) Pc) + (-(S y z) Ps + C_lo). For sin, the
-///   result R is at least sin(pi/64) unless S = 0 exactly (k = 0 mod 32: then R = C sin y, C =
-///   +-1, and S + C y is exact), |S| <= 2 |R|, |C y| <= |R| and S + C y = R (1 + O(y^2)); the
-///   terms in z are below 2^-8.7 |R|, their roundings and those of Ps and Pc below 2^-60 |R|.
-///   So: y (2^-51.4), C's rounding (times y: 2^-53), C y, the sum with S, the sum with the
-///   (S z) Pc term and the last one (2^-53 |R| each): 2^-50.0 (fused) or 2^-50.2. cos: the same
-///   with S and C exchanged (C = 0 exactly at k = 16 mod 32).
-template <bool Fused>
-[[gnu::always_inline]] inline sincos_result<double> sin_cos_pi32_in_double(double x) noexcept {
-    using K = trig_coefficients<double>;
-#define CXFORM_DETAIL_M CXFORM_DETAIL_MUL_RUN_TIME
-    double y;
-    std::size_t row;
-    if constexpr (Fused) {
-        const double t = __builtin_fma(x, thirtytwo_over_pi, round_magic<double>),
-                     kd = t - round_magic<double>;
-        y = __builtin_fma(-kd, pi32_fused_1, x) - CXFORM_DETAIL_M(kd, pi32_fused_2);
-        row = static_cast<std::size_t>(std::bit_cast<std::uint64_t>(t) & 63u);
-    } else {
-        const double kd = CXFORM_DETAIL_NEAREST_INTEGER(double, x * thirtytwo_over_pi);
-        y = ((x - CXFORM_DETAIL_M(kd, pi32_1)) - CXFORM_DETAIL_M(kd, pi32_2)) - CXFORM_DETAIL_M(kd, pi32_3);
-        row = static_cast<std::size_t>(static_cast<std::int64_t>(kd) & 63);
-    }
-    const double z = CXFORM_DETAIL_M(y, y), z2 = CXFORM_DETAIL_M(z, z),
-                 ps = madd<Fused>(z2, madd<Fused>(z, K::s9, K::s7), madd<Fused>(z, K::s5, K::s3)),
-                 pc = madd<Fused>(z2, madd<Fused>(z, K::c8, K::c6), madd<Fused>(z, K::c4, -0.5));
-    const double(&t)[4] = sin_cos_pi32[row];
-    const double s = t[0], c = t[2], sy = CXFORM_DETAIL_M(s, y), cy = CXFORM_DETAIL_M(c, y);
-    return {madd<Fused>(CXFORM_DETAIL_M(s, z), pc, madd<Fused>(c, y, s)) +
-                madd<Fused>(CXFORM_DETAIL_M(cy, z), ps, t[1]),
-            madd<Fused>(CXFORM_DETAIL_M(c, z), pc, madd<Fused>(-s, y, c)) +
-                madd<Fused>(-CXFORM_DETAIL_M(sy, z), ps, t[3])};
-#undef CXFORM_DETAIL_M
-}
 
 /// The largest float <= v (v positive, within float's range), for the bound below.
 constexpr float float_below(double v) noexcept {
@@ -288,6 +236,77 @@ inline constexpr float float_trig_fast_end = float_below(medium_limit<double>);
 /// multiple of pi/2).
 constexpr bool float_in_double_range(float x) noexcept {
     return float_magnitude_within(x, 0x1p-12f, float_trig_fast_end);
+}
+
+/// x = k pi/32 + y for a float x with 2^-12 <= |x| <= medium_limit<double>: y in double and the
+/// low bits of k (k mod 64 picks the table row), with no division; separate products and sums,
+/// or fused multiply-adds when `Fused` (madd, math/detail/fp.hpp).
+/// - |x| < 2^12: k = round(x c) in float, c = thirtytwo_over_pi_float (|32/pi - c| < 2^-21.2;
+///   separate, x c is rounded first, within 2^-9 as |x c| < 2^15.4), so the table row waits
+///   for no conversion and no double operation. Beyond, k = round(x 32/pi) in double (separate:
+///   of the rounded product, within 2^-29 of it). Either way |x 32/pi - k| <= 1/2 + 2^-9 +
+///   2^-9.2, so |y| <= pi/64 (1 + 2^-7.09) < 0x1.96p-5 (sin_pi32_poly's interval), and |k| <= 2^24.
+/// - Fused: y = fma(-k, pi32_fused_1, x) - k pi32_fused_2. The fma is exact (x and k
+///   pi32_fused_1 are multiples of 2^-56, their difference below 2^-3); then k pi32_fused_2's
+///   rounding (|k pi32_fused_2| < 2^-33.9), the difference's, and k times the rest (below
+///   2^-86). Separate: y = ((x - k pi32_1) - k pi32_2) - k pi32_3, the two products with the
+///   28-bit pieces exact, the first difference too (Sterbenz), then two roundings (2^-53 |y|
+///   each) and k pi32_3's and pi32_3's own (2^-89.4 absolute). No float in the range comes
+///   closer to a nonzero multiple of pi/32 than |y| = 2^-31.83 (every one checked: `math_accuracy
+///   --float-trig-fast`), so y is within 1.68 2^-53 relative fused, 2.04 2^-53 separate (k = 0:
+///   y = x exactly).
+struct pi32_reduction {
+    double y;
+    unsigned k;  // k modulo 2^32 (two's complement)
+};
+template <bool Fused>
+[[gnu::always_inline]] inline pi32_reduction reduce_pi32(float xf) noexcept {
+#define CXFORM_DETAIL_M CXFORM_DETAIL_MUL_RUN_TIME
+    const double x = static_cast<double>(xf);
+    double kd;
+    unsigned k;
+    if (float_magnitude_within(xf, 0.0f, 0x1.fffffep11f)) {
+        // t = 1.5 2^23 + k: k in its low bits, t - 1.5 2^23 exact.
+        const float t = madd<Fused>(xf, thirtytwo_over_pi_float, round_magic<float>);
+        kd = static_cast<double>(t - round_magic<float>);
+        k = std::bit_cast<std::uint32_t>(t);
+    } else if constexpr (Fused) {
+        const double t = __builtin_fma(x, thirtytwo_over_pi, round_magic<double>);
+        kd = t - round_magic<double>;
+        k = static_cast<unsigned>(std::bit_cast<std::uint64_t>(t));
+    } else {
+        kd = CXFORM_DETAIL_NEAREST_INTEGER(double, x * thirtytwo_over_pi);
+        k = static_cast<unsigned>(static_cast<std::int64_t>(kd));
+    }
+    if constexpr (Fused)
+        return {__builtin_fma(-kd, pi32_fused_1, x) - CXFORM_DETAIL_M(kd, pi32_fused_2), k};
+    else
+        return {((x - CXFORM_DETAIL_M(kd, pi32_1)) - CXFORM_DETAIL_M(kd, pi32_2)) - CXFORM_DETAIL_M(kd, pi32_3),
+                k};
+#undef CXFORM_DETAIL_M
+}
+
+/// sin(j pi/32 + y) for |y| <= 0x1.96p-5 from row j mod 64 of sin_pi32_poly (degree 7 in y,
+/// the row's Taylor polynomial with its degree-8 term economized), in Estrin's scheme: the row's
+/// coefficients enter the first level, so the table load overlaps the reduction. cos x is row
+/// k + 16 (x + pi/2 = (k + 16) pi/32 + y). Relative to R = sin(j pi/32 + y) (|R| >= sin(pi/32 -
+/// 0x1.96p-5) = 2^-4.36 but at j = 0, 32 mod 64, where R = +-sin y): the polynomial itself within
+/// 2^-52.98 (constants.hpp; 2^-53.2 at j = 0, 32); y's error e |y| moves R by |y| e <= 1.02 e
+/// |R|; the roundings of p01 = a0 + a1 y (within 2^-9.5 |R| of R), q1 = p01 + y^2 p23 and
+/// R = q1 + y^4 q2, 2^-53 (1 + 2^-9) |R| each, and separate, a1 y's (|a1 y| <= 1.02 |R|);
+/// y^2, y^4, p23, p45, p67, q2 and the other products below 2^-9 |R| times 2^-52. In all
+/// (1.014 + 1.72 + 3.02 + 0.02) 2^-53 = 2^-50.46 fused, (1.014 + 2.09 + 4.06 + 0.02) 2^-53 =
+/// 2^-50.16 separate; tan = sin / cos within twice that and the division's rounding: 2^-49.0.
+template <bool Fused>
+[[gnu::always_inline]] inline double sin_pi32_row(double y, unsigned j) noexcept {
+#define CXFORM_DETAIL_M CXFORM_DETAIL_MUL_RUN_TIME
+    const auto& a = sin_pi32_poly;
+    j &= 63u;
+    const double y2 = CXFORM_DETAIL_M(y, y), y4 = CXFORM_DETAIL_M(y2, y2),
+                 p01 = madd<Fused>(a[1][j], y, a[0][j]), p23 = madd<Fused>(a[3][j], y, a[2][j]),
+                 p45 = madd<Fused>(a[5][j], y, a[4][j]), p67 = madd<Fused>(a[7][j], y, a[6][j]);
+    return madd<Fused>(y4, madd<Fused>(y2, p67, p45), madd<Fused>(y2, p23, p01));
+#undef CXFORM_DETAIL_M
 }
 
 /// sin, cos, tan and both of a float x by the double path (correctly rounded, rounded to float,
@@ -311,13 +330,14 @@ constexpr sincos_result<float> sincos_float_accurate(float x) noexcept {
 }
 
 /// sin, cos, tan and both of a float x at run time where double arithmetic is in hardware:
-/// sin_cos_pi32_in_double<Fused> (tan: the quotient, within 2^-48.6) rounded to float where x is
+/// reduce_pi32<Fused> and sin_pi32_row<Fused> (tan: the quotient) rounded to float where x is
 /// in float_in_double_range and float_rounding_decided says the rounding is the correct one,
 /// else the accurate path. Whole functions, so that the FMA clones below return the float.
 template <bool Fused>
 [[gnu::always_inline]] inline float sin_float_fast(float x) noexcept {
     if (float_in_double_range(x)) {
-        const double v = sin_cos_pi32_in_double<Fused>(static_cast<double>(x)).sin;
+        const pi32_reduction r = reduce_pi32<Fused>(x);
+        const double v = sin_pi32_row<Fused>(r.y, r.k);
         if (float_rounding_decided(v)) return static_cast<float>(v);
     }
     return sin_float_accurate(x);
@@ -325,7 +345,8 @@ template <bool Fused>
 template <bool Fused>
 [[gnu::always_inline]] inline float cos_float_fast(float x) noexcept {
     if (float_in_double_range(x)) {
-        const double v = sin_cos_pi32_in_double<Fused>(static_cast<double>(x)).cos;
+        const pi32_reduction r = reduce_pi32<Fused>(x);
+        const double v = sin_pi32_row<Fused>(r.y, r.k + 16u);
         if (float_rounding_decided(v)) return static_cast<float>(v);
     }
     return cos_float_accurate(x);
@@ -333,8 +354,8 @@ template <bool Fused>
 template <bool Fused>
 [[gnu::always_inline]] inline float tan_float_fast(float x) noexcept {
     if (float_in_double_range(x)) {
-        const sincos_result<double> k = sin_cos_pi32_in_double<Fused>(static_cast<double>(x));
-        const double v = k.sin / k.cos;
+        const pi32_reduction r = reduce_pi32<Fused>(x);
+        const double v = sin_pi32_row<Fused>(r.y, r.k) / sin_pi32_row<Fused>(r.y, r.k + 16u);
         if (float_rounding_decided(v)) return static_cast<float>(v);
     }
     return tan_float_accurate(x);
@@ -342,9 +363,10 @@ template <bool Fused>
 template <bool Fused>
 [[gnu::always_inline]] inline sincos_result<float> sincos_float_fast(float x) noexcept {
     if (float_in_double_range(x)) {
-        const sincos_result<double> k = sin_cos_pi32_in_double<Fused>(static_cast<double>(x));
-        if (float_rounding_decided(k.sin) && float_rounding_decided(k.cos))
-            return {static_cast<float>(k.sin), static_cast<float>(k.cos)};
+        const pi32_reduction r = reduce_pi32<Fused>(x);
+        const double s = sin_pi32_row<Fused>(r.y, r.k), c = sin_pi32_row<Fused>(r.y, r.k + 16u);
+        if (float_rounding_decided(s) && float_rounding_decided(c))
+            return {static_cast<float>(s), static_cast<float>(c)};
     }
     return sincos_float_accurate(x);
 }

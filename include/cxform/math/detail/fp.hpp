@@ -154,16 +154,19 @@ template <class T>
     }
 }
 
-/// a * b + c for doubles at run time (the float fast paths): one rounding when `Fused` (an FMA
-/// instruction where the code is compiled for FMA: CXFORM_DETAIL_FAST_FMA or a
+/// a * b + c for floats or doubles at run time (the float fast paths): one rounding when
+/// `Fused` (an FMA instruction where the code is compiled for FMA: CXFORM_DETAIL_FAST_FMA or a
 /// CXFORM_DETAIL_FMA_CLONE), else the pinned product and the sum, two roundings. The fast paths'
 /// error bounds count both roundings, so they hold for either. Never constant-evaluated.
-template <bool Fused>
-[[nodiscard, gnu::always_inline]] inline double madd(double a, double b, double c) noexcept {
-    if constexpr (Fused)
-        return __builtin_fma(a, b, c);
-    else
+template <bool Fused, class T>
+    requires(std::is_same_v<T, float> || std::is_same_v<T, double>)
+[[nodiscard, gnu::always_inline]] inline T madd(T a, T b, T c) noexcept {
+    if constexpr (!Fused)
         return CXFORM_DETAIL_MUL_RUN_TIME(a, b) + c;
+    else if constexpr (std::is_same_v<T, float>)
+        return __builtin_fmaf(a, b, c);
+    else
+        return __builtin_fma(a, b, c);
 }
 
 /// a * b = p + e exactly (Dekker/Veltkamp split; for double at run time the fused multiply-add
