@@ -307,8 +307,9 @@ constexpr double acos_impl(double x) noexcept {
 ///   its tangent) finds no input nearer to a midpoint than 2^-77 relative (52 identical bits
 ///   after the round bit), so that decides all of them; below 2^-7 (2^-26 <= q < 2^-7) no
 ///   search or proof covers it: that none of the 2^64 inputs comes within 2^-182 of a float
-///   midpoint is the probabilistic estimate the double functions rest on (docs/math.md).
-constexpr float atan2_float(float yf, float xf) noexcept {
+///   midpoint is the probabilistic estimate the double functions rest on (docs/math.md). Out of
+///   line at run time, where it is the fast path's fallback.
+[[gnu::noinline, gnu::cold]] constexpr float atan2_float(float yf, float xf) noexcept {
     constexpr double inf = std::numeric_limits<double>::infinity();
     const double y = static_cast<double>(yf), x = static_cast<double>(xf);
     const bool yneg = signbit(y), xneg = signbit(x);
@@ -506,16 +507,17 @@ inline constexpr std::array<float_correction, 2> atan_float_corrections{{
 }};
 
 /// atan, asin and acos of a float x by the double path (correctly rounded, rounded to float,
-/// corrected from the lists above): constant evaluation's result, and the run-time fallback.
-constexpr float atan_float_accurate(float x) noexcept {
+/// corrected from the lists above): constant evaluation's result, and the run-time fallback,
+/// out of line so that the fast paths' frames stay small (the fallback a tail call).
+[[gnu::noinline, gnu::cold]] constexpr float atan_float_accurate(float x) noexcept {
     const double y = atan_impl(static_cast<double>(x));
     return CXFORM_DETAIL_FLOAT_RESULT(x, y, atan_float_corrections);
 }
-constexpr float asin_float_accurate(float x) noexcept {
+[[gnu::noinline, gnu::cold]] constexpr float asin_float_accurate(float x) noexcept {
     const double y = asin_impl(static_cast<double>(x));
     return CXFORM_DETAIL_FLOAT_RESULT(x, y, asin_float_corrections);
 }
-constexpr float acos_float_accurate(float x) noexcept {
+[[gnu::noinline, gnu::cold]] constexpr float acos_float_accurate(float x) noexcept {
     const double y = acos_impl(static_cast<double>(x));
     return CXFORM_DETAIL_FLOAT_RESULT(x, y, acos_float_corrections);
 }

@@ -310,20 +310,21 @@ template <bool Fused>
 }
 
 /// sin, cos, tan and both of a float x by the double path (correctly rounded, rounded to float,
-/// corrected from the lists above): constant evaluation's result, and the run-time fallback.
-constexpr float sin_float_accurate(float x) noexcept {
+/// corrected from the lists above): constant evaluation's result, and the run-time fallback,
+/// out of line so that the fast paths' frames stay small (the fallback a tail call).
+[[gnu::noinline, gnu::cold]] constexpr float sin_float_accurate(float x) noexcept {
     const double y = sin_impl(static_cast<double>(x));
     return CXFORM_DETAIL_FLOAT_RESULT(x, y, sin_float_corrections);
 }
-constexpr float cos_float_accurate(float x) noexcept {
+[[gnu::noinline, gnu::cold]] constexpr float cos_float_accurate(float x) noexcept {
     const double y = cos_impl(static_cast<double>(x));
     return CXFORM_DETAIL_FLOAT_RESULT(x, y, cos_float_corrections);
 }
-constexpr float tan_float_accurate(float x) noexcept {
+[[gnu::noinline, gnu::cold]] constexpr float tan_float_accurate(float x) noexcept {
     const double y = tan_impl(static_cast<double>(x));
     return CXFORM_DETAIL_FLOAT_RESULT(x, y, tan_float_corrections);
 }
-constexpr sincos_result<float> sincos_float_accurate(float x) noexcept {
+[[gnu::noinline, gnu::cold]] constexpr sincos_result<float> sincos_float_accurate(float x) noexcept {
     const auto r = sincos_impl(static_cast<double>(x));
     return {CXFORM_DETAIL_FLOAT_RESULT(x, r.sin, sin_float_corrections),
             CXFORM_DETAIL_FLOAT_RESULT(x, r.cos, cos_float_corrections)};
