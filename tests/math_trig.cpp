@@ -155,6 +155,36 @@ void check_fast_path(const char* what, const std::vector<float>& in, float lo, f
 
 }  // namespace
 
+TEST_CASE("math: the float rounding test decides exactly where the 29 low bits are more than 64 from 2^28",
+          "[math]") {
+    // float_rounding_decided is written for the instructions it becomes (a shift into the top of
+    // 32 bits); its meaning is the plain test below, checked at and around both edges of the
+    // window in every position of the higher bits, and on random doubles.
+    const auto plain = [](double v) {
+        const std::int64_t low = static_cast<std::int64_t>(std::bit_cast<std::uint64_t>(v) & 0x1fffffffu);
+        return low - 0x10000000 > 64 || low - 0x10000000 < -64;
+    };
+    long checked = 0, decided = 0;
+    auto rng = cxform_test::make_rng(20261222);
+    for (int i = 0; i < 4000; ++i) {
+        const std::uint64_t high = rng() & ~std::uint64_t{0x1fffffff};
+        for (const std::int64_t d : {-66, -65, -64, -63, 0, 63, 64, 65, 66}) {
+            const double v = cxform_test::opaque(
+                std::bit_cast<double>(high | static_cast<std::uint64_t>(0x10000000 + d)));
+            CHECK(cxform::detail::float_rounding_decided(v) == plain(v));
+            decided += plain(v);
+            ++checked;
+        }
+        for (const std::uint64_t low : {std::uint64_t{0}, std::uint64_t{0x1fffffff}, rng() & 0x1fffffff}) {
+            const double v = cxform_test::opaque(std::bit_cast<double>(high | low));
+            CHECK(cxform::detail::float_rounding_decided(v) == plain(v));
+            ++checked;
+        }
+    }
+    CHECK(decided == 4000 * 4);  // -66, -65, 65, 66 of the nine offsets
+    CHECK(checked == 4000 * 12);
+}
+
 TEST_CASE("math: the reciprocal estimate of the float atan paths is within its bound", "[math]") {
     // atan_octant_in_double's proof takes |r d - 1| <= 1.5 2^-12 from x86's rcpss (Intel's and
     // AMD's manuals) or the division elsewhere: every float in [1, 2), and powers of two across

@@ -60,8 +60,9 @@ constexpr float_split split_at_midpoint(double hi, double lo) noexcept {
 /// fast paths of the float functions): its 29 bits below float precision are more than 64 from
 /// 2^28 (a midpoint). For results in the float normal range.
 constexpr bool float_rounding_decided(double v) noexcept {
-    const std::uint64_t low = __builtin_bit_cast(std::uint64_t, v) & 0x1fffffffu;
-    return low + 64u - 0x10000000u > 128u;  // unsigned: |low - 2^28| > 64
+    // The 29 bits at the top of 32 (x86: one lea for the shift and the offset).
+    const std::uint32_t low = static_cast<std::uint32_t>(__builtin_bit_cast(std::uint64_t, v)) << 3;
+    return low + 512u - 0x80000000u > 1024u;  // unsigned: |low - 2^31| > 8 * 64
 }
 
 }  // namespace cxform::detail
