@@ -562,6 +562,18 @@ template <bool Fused>
     return atan2_float(y, x);
 }
 
+CXFORM_DETAIL_DEFAULT_CLONE float atan_float_default(float x) noexcept {
+    return atan_float_fast<CXFORM_DETAIL_FAST_FMA>(x);
+}
+CXFORM_DETAIL_DEFAULT_CLONE float asin_float_default(float x) noexcept {
+    return asin_float_fast<CXFORM_DETAIL_FAST_FMA>(x);
+}
+CXFORM_DETAIL_DEFAULT_CLONE float acos_float_default(float x) noexcept {
+    return acos_float_fast<CXFORM_DETAIL_FAST_FMA>(x);
+}
+CXFORM_DETAIL_DEFAULT_CLONE float atan2_float_default(float y, float x) noexcept {
+    return atan2_float_fast<CXFORM_DETAIL_FAST_FMA>(y, x);
+}
 #if CXFORM_DETAIL_FMA_DISPATCH
 CXFORM_DETAIL_FMA_CLONE float atan_float_fused(float x) noexcept { return atan_float_fast<true>(x); }
 CXFORM_DETAIL_FMA_CLONE float asin_float_fused(float x) noexcept { return asin_float_fast<true>(x); }
@@ -603,7 +615,7 @@ template <ieee_floating T>
 #else
         if (!__builtin_is_constant_evaluated())
             return CXFORM_DETAIL_FUSED_OR(detail::atan_float_fused(x),
-                                          detail::atan_float_fast<CXFORM_DETAIL_FAST_FMA>(x));
+                                          detail::atan_float_default(x));
 #endif
         // detail::atan_float_accurate spelt out: the call would cost Clang two constexpr steps.
         const double y = detail::atan_impl(static_cast<double>(x));
@@ -633,7 +645,7 @@ template <ieee_floating T>
 #else
         if (!__builtin_is_constant_evaluated())
             return CXFORM_DETAIL_FUSED_OR(detail::atan2_float_fused(y, x),
-                                          detail::atan2_float_fast<CXFORM_DETAIL_FAST_FMA>(y, x));
+                                          detail::atan2_float_default(y, x));
 #endif
         return detail::atan2_float(y, x);
     } else
@@ -656,7 +668,7 @@ template <ieee_floating T>
 #else
         if (!__builtin_is_constant_evaluated())
             return CXFORM_DETAIL_FUSED_OR(detail::asin_float_fused(x),
-                                          detail::asin_float_fast<CXFORM_DETAIL_FAST_FMA>(x));
+                                          detail::asin_float_default(x));
 #endif
         // detail::asin_float_accurate spelt out: the call would cost Clang two constexpr steps.
         const double y = detail::asin_impl(static_cast<double>(x));
@@ -680,7 +692,7 @@ template <ieee_floating T>
 #else
         if (!__builtin_is_constant_evaluated())
             return CXFORM_DETAIL_FUSED_OR(detail::acos_float_fused(x),
-                                          detail::acos_float_fast<CXFORM_DETAIL_FAST_FMA>(x));
+                                          detail::acos_float_default(x));
 #endif
         // detail::acos_float_accurate spelt out: the call would cost Clang two constexpr steps.
         const double y = detail::acos_impl(static_cast<double>(x));

@@ -372,6 +372,18 @@ template <bool Fused>
     return sincos_float_accurate(x);
 }
 
+CXFORM_DETAIL_DEFAULT_CLONE float sin_float_default(float x) noexcept {
+    return sin_float_fast<CXFORM_DETAIL_FAST_FMA>(x);
+}
+CXFORM_DETAIL_DEFAULT_CLONE float cos_float_default(float x) noexcept {
+    return cos_float_fast<CXFORM_DETAIL_FAST_FMA>(x);
+}
+CXFORM_DETAIL_DEFAULT_CLONE float tan_float_default(float x) noexcept {
+    return tan_float_fast<CXFORM_DETAIL_FAST_FMA>(x);
+}
+CXFORM_DETAIL_DEFAULT_CLONE sincos_result<float> sincos_float_default(float x) noexcept {
+    return sincos_float_fast<CXFORM_DETAIL_FAST_FMA>(x);
+}
 #if CXFORM_DETAIL_FMA_DISPATCH
 CXFORM_DETAIL_FMA_CLONE float sin_float_fused(float x) noexcept { return sin_float_fast<true>(x); }
 CXFORM_DETAIL_FMA_CLONE float cos_float_fused(float x) noexcept { return cos_float_fast<true>(x); }
@@ -412,7 +424,7 @@ template <ieee_floating T>
 #else
         if (!__builtin_is_constant_evaluated())
             return CXFORM_DETAIL_FUSED_OR(detail::sin_float_fused(x),
-                                          detail::sin_float_fast<CXFORM_DETAIL_FAST_FMA>(x));
+                                          detail::sin_float_default(x));
 #endif
         // detail::sin_float_accurate spelt out: the call would cost Clang two constexpr steps.
         const double y = detail::sin_impl(static_cast<double>(x));
@@ -436,7 +448,7 @@ template <ieee_floating T>
 #else
         if (!__builtin_is_constant_evaluated())
             return CXFORM_DETAIL_FUSED_OR(detail::cos_float_fused(x),
-                                          detail::cos_float_fast<CXFORM_DETAIL_FAST_FMA>(x));
+                                          detail::cos_float_default(x));
 #endif
         // detail::cos_float_accurate spelt out: the call would cost Clang two constexpr steps.
         const double y = detail::cos_impl(static_cast<double>(x));
@@ -460,7 +472,7 @@ template <ieee_floating T>
 #else
         if (!__builtin_is_constant_evaluated())
             return CXFORM_DETAIL_FUSED_OR(detail::tan_float_fused(x),
-                                          detail::tan_float_fast<CXFORM_DETAIL_FAST_FMA>(x));
+                                          detail::tan_float_default(x));
 #endif
         // detail::tan_float_accurate spelt out: the call would cost Clang two constexpr steps.
         const double y = detail::tan_impl(static_cast<double>(x));
@@ -483,7 +495,7 @@ template <ieee_floating T>
 #else
         if (!__builtin_is_constant_evaluated())
             return CXFORM_DETAIL_FUSED_OR(detail::sincos_float_fused(x),
-                                          detail::sincos_float_fast<CXFORM_DETAIL_FAST_FMA>(x));
+                                          detail::sincos_float_default(x));
 #endif
         // detail::sincos_float_accurate spelt out: the call would cost Clang two constexpr steps.
         const auto r = detail::sincos_impl(static_cast<double>(x));

@@ -95,27 +95,31 @@ template <class T>
 // test reads "no FMA": the separate path, the same bits. Define CXFORM_NO_FMA_DISPATCH to
 // compile the clones out (freestanding x86-64 builds without libgcc's __cpu_model).
 // CXFORM_DETAIL_FUSED_OR(fused, separate): the clone's call where there is dispatch and the CPU
-// has FMA, else `separate` (the evaluation as the build compiles it). The correctly rounded
-// double functions have clones too (CXFORM_DETAIL_FMA_CLONE_FLAT: the whole function inlined
-// into it but its cold accurate path, so that all of it is compiled for FMA): there the exact
-// product errors are fused multiply-adds (`Fused` below), the same values as Dekker's splits,
-// so every intermediate value is the same. CXFORM_DETAIL_DOUBLE_FUSED_OR(T, fused, impl) takes
-// the clone for T = double at run time where the CPU has FMA, else `impl`, in one expression
-// (no constexpr step more for Clang). GCC only (CXFORM_DETAIL_DOUBLE_FMA_DISPATCH): Clang 14's
-// flatten leaves the kernels out of line, compiled without FMA (calls to the C library's fma),
-// and with them forced inline, Clang's -funsafe-math-optimizations (no macro to stop the build
-// on) let its back end re-associate the double-double sums (tests/determinism: other bits on
-// x86-64 and AArch64). The float clones keep the bits on Clang too (any evaluation within the
-// bound gives the same float).
+// has FMA, else `separate` (the evaluation as the build compiles it: the "default" clone,
+// CXFORM_DETAIL_DEFAULT_CLONE, out of line where there is dispatch, so that a public function,
+// the test and two calls, inlines into its caller and the test can leave a loop). The
+// correctly rounded double functions have clones too (CXFORM_DETAIL_FMA_CLONE_FLAT: the whole
+// function inlined into it but its cold accurate path, so that all of it is compiled for
+// FMA): there the exact product errors are fused multiply-adds (`Fused` below), the same
+// values as Dekker's splits, so every intermediate value is the same.
+// CXFORM_DETAIL_DOUBLE_FUSED_OR(T, fused, impl) takes the clone for T = double at run time
+// where the CPU has FMA, else `impl`, in one expression (no constexpr step more for Clang). GCC
+// only (CXFORM_DETAIL_DOUBLE_FMA_DISPATCH): Clang 14's flatten leaves the kernels out of line,
+// compiled without FMA (calls to the C library's fma), and with them forced inline, Clang's
+// -funsafe-math-optimizations (no macro to stop the build on) let its back end re-associate the
+// double-double sums (tests/determinism: other bits on x86-64 and AArch64). The float clones
+// keep the bits on Clang too (any evaluation within the bound gives the same float).
 #if !defined(CXFORM_NO_FMA_DISPATCH) && !CXFORM_DETAIL_FAST_FMA && defined(__x86_64__) && \
     defined(__GNUC__) && __STDC_HOSTED__ && !defined(__FAST_MATH__)
 #  define CXFORM_DETAIL_FMA_DISPATCH 1
 #  define CXFORM_DETAIL_FMA_CLONE [[gnu::target("fma"), gnu::noinline]] inline
 #  define CXFORM_DETAIL_CPU_HAS_FMA() __builtin_cpu_supports("fma")
 #  define CXFORM_DETAIL_FUSED_OR(fused, separate) (CXFORM_DETAIL_CPU_HAS_FMA() ? (fused) : (separate))
+#  define CXFORM_DETAIL_DEFAULT_CLONE [[gnu::noinline]] inline
 #else
 #  define CXFORM_DETAIL_FMA_DISPATCH 0
 #  define CXFORM_DETAIL_FUSED_OR(fused, separate) (separate)
+#  define CXFORM_DETAIL_DEFAULT_CLONE [[gnu::always_inline]] inline
 #endif
 #if CXFORM_DETAIL_FMA_DISPATCH && !defined(__clang__)
 #  define CXFORM_DETAIL_DOUBLE_FMA_DISPATCH 1
