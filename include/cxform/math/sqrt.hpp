@@ -116,8 +116,9 @@ inline constexpr bool has_sqrt_instruction = (std::is_same_v<T, double> && sqrt_
                                              (std::is_same_v<T, float> && sqrt_instruction_float);
 
 /// The instruction, for x > 0 (finite or +inf) only, where it agrees with sqrt_unit bit for bit
-/// (zeros, negatives and NaN keep the software path: their NaN encodings may differ). Arm: an
-/// asm, so that no errno fallback call into a C library is emitted (firmware has none).
+/// (zeros, negatives and NaN keep the software path: their NaN encodings may differ). An asm on
+/// Arm and x86, so that no errno fallback call into a C library is emitted (firmware has none;
+/// elsewhere it costs a test, a call and a stack frame in every caller: docs/math.md).
 /// Only called where has_sqrt_instruction<T> (other types return x: never reached).
 template <class T>
 [[nodiscard, gnu::always_inline]] inline T sqrt_instruction(T x) noexcept {
@@ -132,6 +133,13 @@ template <class T>
             __asm__("vsqrt.f64 %P0, %P1" : "=w"(r) : "w"(x));
         }
         return r;
+#elif defined(__SSE2_MATH__)
+        if constexpr (std::is_same_v<T, float>) {
+            __asm__("sqrtss %0, %0" : "+x"(x));
+        } else {
+            __asm__("sqrtsd %0, %0" : "+x"(x));
+        }
+        return x;
 #else
         if constexpr (std::is_same_v<T, float>) {
             return __builtin_sqrtf(x);
