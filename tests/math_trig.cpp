@@ -133,7 +133,7 @@ std::vector<float> fast_path_inputs(float lo, float hi, const std::vector<double
 // Every input's float from `fast` (a fast path, separate or fused) against the double path's
 // (`accurate`); `kernel` (x -> double) is the fast path's unrounded value, whose rounding test
 // must decide almost every input in `lo`..`hi` (else the comparison would test the fallback).
-template <class Fast, class Accurate, class Kernel>
+template <std::uint32_t Window, class Fast, class Accurate, class Kernel>
 void check_fast_path(const char* what, const std::vector<float>& in, float lo, float hi, Fast fast,
                      Accurate accurate, Kernel kernel) {
     INFO(what);
@@ -145,7 +145,7 @@ void check_fast_path(const char* what, const std::vector<float>& in, float lo, f
         }
         if (std::fabs(x) >= lo && std::fabs(x) <= hi) {
             ++in_range;
-            decided += cxform::detail::float_rounding_decided(kernel(x));
+            decided += cxform::detail::float_rounding_decided<Window>(kernel(x));
         }
     }
     CHECK(differ == 0);
@@ -223,25 +223,31 @@ TEST_CASE("math: float fast paths, separate and fused, give the double path's fl
     const auto trig_in = fast_path_inputs(0x1p-12f, trig_hi, pi32),
                atan_in = fast_path_inputs(0x1p-12f, 0x1p24f, half256),
                asin_in = fast_path_inputs(0x1p-12f, inv_hi, half256);
-#define CXFORM_TEST_FAST(fn, in, lo, hi, kernel_sep, kernel_fused)                                       \
-    check_fast_path(#fn " separate", in, lo, hi, [](float x) { return fn##_float_fast<false>(x); },       \
-                    [](float x) { return fn##_float_accurate(x); }, [](float x) { return kernel_sep; });  \
-    check_fast_path(#fn " fused", in, lo, hi, [](float x) { return fn##_float_fast<true>(x); },           \
-                    [](float x) { return fn##_float_accurate(x); }, [](float x) { return kernel_fused; }); \
-    check_fast_path(#fn " public", in, lo, hi, [](float x) { return cxform::fn(x); },                   \
-                    [](float x) { return fn##_float_accurate(x); }, [](float x) { return kernel_sep; })
+#define CXFORM_TEST_FAST(fn, window, in, lo, hi, kernel_sep, kernel_fused)                               \
+    check_fast_path<window>(#fn " separate", in, lo, hi, [](float x) { return fn##_float_fast<false>(x); }, \
+                            [](float x) { return fn##_float_accurate(x); },                               \
+                            [](float x) { return kernel_sep; });                                          \
+    check_fast_path<window>(#fn " fused", in, lo, hi, [](float x) { return fn##_float_fast<true>(x); },     \
+                            [](float x) { return fn##_float_accurate(x); },                               \
+                            [](float x) { return kernel_fused; });                                        \
+    check_fast_path<window>(#fn " public", in, lo, hi, [](float x) { return cxform::fn(x); },             \
+                            [](float x) { return fn##_float_accurate(x); },                               \
+                            [](float x) { return kernel_sep; })
 #define CXFORM_TEST_ROW(fused, offset) \
     sin_pi32_row<fused>(reduce_pi32<fused>(x).y, reduce_pi32<fused>(x).k + (offset))
-    CXFORM_TEST_FAST(sin, trig_in, 0x1p-12f, trig_hi, CXFORM_TEST_ROW(false, 0u), CXFORM_TEST_ROW(true, 0u));
-    CXFORM_TEST_FAST(cos, trig_in, 0x1p-12f, trig_hi, CXFORM_TEST_ROW(false, 16u), CXFORM_TEST_ROW(true, 16u));
-    CXFORM_TEST_FAST(tan, trig_in, 0x1p-12f, trig_hi, CXFORM_TEST_ROW(false, 0u) / CXFORM_TEST_ROW(false, 16u),
+    CXFORM_TEST_FAST(sin, sin_cos_float_window, trig_in, 0x1p-12f, trig_hi, CXFORM_TEST_ROW(false, 0u),
+                     CXFORM_TEST_ROW(true, 0u));
+    CXFORM_TEST_FAST(cos, sin_cos_float_window, trig_in, 0x1p-12f, trig_hi, CXFORM_TEST_ROW(false, 16u),
+                     CXFORM_TEST_ROW(true, 16u));
+    CXFORM_TEST_FAST(tan, tan_float_window, trig_in, 0x1p-12f, trig_hi,
+                     CXFORM_TEST_ROW(false, 0u) / CXFORM_TEST_ROW(false, 16u),
                      CXFORM_TEST_ROW(true, 0u) / CXFORM_TEST_ROW(true, 16u));
 #undef CXFORM_TEST_ROW
-    CXFORM_TEST_FAST(atan, atan_in, 0x1p-12f, 0x1p24f, atan_float_in_double<false>(x),
+    CXFORM_TEST_FAST(atan, 64, atan_in, 0x1p-12f, 0x1p24f, atan_float_in_double<false>(x),
                      atan_float_in_double<true>(x));
-    CXFORM_TEST_FAST(asin, asin_in, 0x1p-12f, inv_hi, asin_acos_float_in_double<false>(x, false),
+    CXFORM_TEST_FAST(asin, 64, asin_in, 0x1p-12f, inv_hi, asin_acos_float_in_double<false>(x, false),
                      asin_acos_float_in_double<true>(x, false));
-    CXFORM_TEST_FAST(acos, asin_in, 0x1p-12f, inv_hi, asin_acos_float_in_double<false>(x, true),
+    CXFORM_TEST_FAST(acos, 64, asin_in, 0x1p-12f, inv_hi, asin_acos_float_in_double<false>(x, true),
                      asin_acos_float_in_double<true>(x, true));
 #undef CXFORM_TEST_FAST
     // sincos: both halves; atan2: each float of atan_in over 1 and over a random float.

@@ -635,9 +635,9 @@ int trig_fast_error(long n) {
 // smallest |y| where k != 0 (where the reduction's absolute error matters most) and the largest
 // |y| (the polynomial's interval is |y| <= 0x1.96p-5), and n random floats of that range
 // (uniform over the encodings) against MPFR: the largest relative errors of sin, cos and tan,
-// each way (bounds 2^-50.1 and 2^-49.0; the fused evaluation through the C library's fma, the
-// instruction's values). Exit status 0 only if they hold, no |y| with k != 0 is below 2^-36 and
-// none is beyond 0x1.96p-5.
+// each way (bounds 2^-38.3 and 2^-37.3; the fused evaluation through the C library's fma, the
+// instruction's values), and how often the rounding tests leave them undecided. Exit status 0
+// only if they hold, no |y| with k != 0 is below 2^-36 and none is beyond 0x1.96p-5.
 int float_trig_fast(long n) {
     using namespace cxform::detail;
     double min_y[2] = {1, 1}, max_y[2] = {0, 0};
@@ -654,6 +654,7 @@ int float_trig_fast(long n) {
     }
     std::mt19937_64 g(20261221);
     double worst[2][3] = {};
+    long undecided[2][3] = {};
     mpfr_t e, t;
     mpfr_inits2(200, e, t, static_cast<mpfr_ptr>(nullptr));
     const std::uint32_t lo = std::bit_cast<std::uint32_t>(0x1p-12f),
@@ -667,6 +668,9 @@ int float_trig_fast(long n) {
             const double s = fused ? sin_pi32_row<true>(r.y, r.k) : sin_pi32_row<false>(r.y, r.k),
                          c = fused ? sin_pi32_row<true>(r.y, r.k + 16u) : sin_pi32_row<false>(r.y, r.k + 16u);
             const double got[3] = {s, c, s / c};
+            undecided[fused][0] += !float_rounding_decided<sin_cos_float_window>(s);
+            undecided[fused][1] += !float_rounding_decided<sin_cos_float_window>(c);
+            undecided[fused][2] += !float_rounding_decided<tan_float_window>(s / c);
             for (int f = 0; f < 3; ++f) {
                 mpfr_set_d(t, x, MPFR_RNDN);
                 if (f == 0) mpfr_sin(e, t, MPFR_RNDN);
@@ -681,11 +685,12 @@ int float_trig_fast(long n) {
     for (int fused = 0; fused < 2; ++fused) {
         std::printf("float sin/cos/tan fast path, %s: reduced |y| over every float: smallest (k != 0) 2^%.2f at "
                     "%a, largest 2^%.4f; %ld random floats: max relative error sin 2^%.2f, cos 2^%.2f (bound "
-                    "2^-50.1), tan 2^%.2f (bound 2^-49.0)\n", fused ? "fused" : "separate", std::log2(min_y[fused]),
-                    static_cast<double>(min_at[fused]), std::log2(max_y[fused]), n, std::log2(worst[fused][0]),
-                    std::log2(worst[fused][1]), std::log2(worst[fused][2]));
-        ok = ok && min_y[fused] >= 0x1p-36 && max_y[fused] <= 0x1.96p-5 && worst[fused][0] < std::exp2(-50.1) &&
-             worst[fused][1] < std::exp2(-50.1) && worst[fused][2] < std::exp2(-49.0);
+                    "2^-38.3), tan 2^%.2f (bound 2^-37.3); undecided sin %ld, cos %ld, tan %ld\n",
+                    fused ? "fused" : "separate", std::log2(min_y[fused]), static_cast<double>(min_at[fused]),
+                    std::log2(max_y[fused]), n, std::log2(worst[fused][0]), std::log2(worst[fused][1]),
+                    std::log2(worst[fused][2]), undecided[fused][0], undecided[fused][1], undecided[fused][2]);
+        ok = ok && min_y[fused] >= 0x1p-36 && max_y[fused] <= 0x1.96p-5 && worst[fused][0] < std::exp2(-38.3) &&
+             worst[fused][1] < std::exp2(-38.3) && worst[fused][2] < std::exp2(-37.3);
     }
     return ok ? 0 : 1;
 }

@@ -204,17 +204,18 @@ def main():
     print("// reduction with fused multiply-adds.")
     for i, c in enumerate((f1, f2), 1):
         print(f"inline constexpr double pi32_fused_{i} = {lit(c, '')};")
-    # sin(j pi/32 + y) = sum_i a_i y^i, |y| <= Y: the Taylor coefficients of degree 0..7 (S, C,
-    # -S/2, -C/6, ... with S, C = sin, cos(j pi/32)), the degree-8 term S y^8/8! economized into
-    # degrees 0, 2, 4, 6 by the Chebyshev polynomial T8 (y^8 = Y^8 (T8(y/Y) + 256 u^6 - 160 u^4
-    # + 32 u^2 - 1) / 128 with u = y/Y, |T8| <= 1 on [-Y, Y]), each rounded to double. The
-    # approximation's error (truncation, economization and the coefficients' roundings, exact
-    # evaluation) relative to sin(j pi/32 + y) is measured on 4001 points of [-Y, Y] per row
-    # (it is a smooth curve, the grid 500 times finer than its oscillations); where the row's
-    # sine has a zero (j = 0, 32) the relative error of the odd part is y^8/9! at most.
+    # sin(j pi/32 + y) = sum_i a_i y^i, |y| <= Y: the Taylor coefficients of degree 0..5 (S, C,
+    # -S/2, -C/6, S/24, C/120 with S, C = sin, cos(j pi/32)), the degree-6 term -S y^6/6!
+    # economized into degrees 0, 2, 4 by the Chebyshev polynomial T6 (y^6 = Y^6 (T6(u) + 48 u^4
+    # - 18 u^2 + 1) / 32 with u = y/Y, |T6| <= 1 on [-Y, Y]), each rounded to double. The odd part
+    # stays Taylor's, so where the row's sine has a zero (j = 0, 32: S = 0) the relative error is
+    # that of y - y^3/6 + y^5/120, y^6/7! at most. The approximation's error (truncation,
+    # economization and the coefficients' roundings, exact evaluation) relative to
+    # sin(j pi/32 + y) is measured on 4001 points of [-Y, Y] per row (a smooth curve, the grid
+    # 500 times finer than its oscillations).
     Y = mpmath.mpf(0x196) / 2 ** 13
-    fact = [mpmath.factorial(i) for i in range(9)]
-    cols = [[] for _ in range(8)]
+    fact = [mpmath.factorial(i) for i in range(8)]
+    cols = [[] for _ in range(6)]
     worst = mpmath.mpf(0)
     with mpmath.workprec(300):
         for j in range(64):
@@ -223,29 +224,28 @@ def main():
                 S = mpmath.mpf(0)
             if abs(C) < mpmath.mpf(2) ** -200:
                 C = mpmath.mpf(0)
-            a = [(S if i % 2 == 0 else C) * (-1) ** (i // 2) / fact[i] for i in range(9)]
-            a[6] += a[8] * 2 * Y ** 2
-            a[4] -= a[8] * mpmath.mpf(5) / 4 * Y ** 4
-            a[2] += a[8] * Y ** 6 / 4
-            a[0] -= a[8] * Y ** 8 / 128
-            r = [round_bits(v, 53) for v in a[:8]]
-            for i in range(8):
+            a = [(S if i % 2 == 0 else C) * (-1) ** (i // 2) / fact[i] for i in range(7)]
+            a[4] += a[6] * mpmath.mpf(3) / 2 * Y ** 2
+            a[2] -= a[6] * mpmath.mpf(9) / 16 * Y ** 4
+            a[0] += a[6] * Y ** 6 / 32
+            r = [round_bits(v, 53) for v in a[:6]]
+            for i in range(6):
                 cols[i].append(r[i])
-            if S == 0:
-                continue
             for n in range(-2000, 2001):
+                if n == 0:
+                    continue
                 y = Y * n / 2000
                 p = mpmath.mpf(0)
-                for i in range(7, -1, -1):
+                for i in range(5, -1, -1):
                     p = p * y + val(r[i])
                 e = mpmath.sin(j * PI / 32 + y)
                 worst = max(worst, abs(p - e) / abs(e))
     print("// sin(j pi/32 + y) ~ sum_i sin_pi32_poly[i][j] y^i for |y| <= 0x1.96p-5 = pi/64 (1 + 2^-6.7):")
-    print("// Taylor coefficients of degree 0..7 (sin, cos(j pi/32) times (-1)^(i/2) / i!), the degree-8 term")
-    print("// economized by T8 into degrees 0, 2, 4, 6, each rounded to double; within 2^%.2f relative" % float(mpmath.log(worst, 2)))
-    print("// (measured on 4001 points per row; at the zeros, j = 0 and 32, 2^-53.2: the remainder y^8 / 9!).")
-    print("inline constexpr double sin_pi32_poly[8][64] = {")
-    for i in range(8):
+    print("// Taylor coefficients of degree 0..5 (sin, cos(j pi/32) times (-1)^(i/2) / i!), the degree-6 term")
+    print("// economized by T6 into degrees 0, 2, 4, each rounded to double; within 2^%.2f relative" % float(mpmath.log(worst, 2)))
+    print("// (measured on 4001 points per row; the odd part is Taylor's: at the zeros, j = 0 and 32, y^6 / 7!).")
+    print("inline constexpr double sin_pi32_poly[6][64] = {")
+    for i in range(6):
         print("    {")
         for j in range(0, 64, 4):
             print("        " + ", ".join(lit(c, "") for c in cols[i][j:j + 4]) + ",")

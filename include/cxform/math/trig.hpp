@@ -213,13 +213,15 @@ inline constexpr std::array<float_correction, 4> cos_float_corrections{{
 inline constexpr std::array<float_correction, 0> tan_float_corrections{};
 
 // float at run time where double arithmetic is in hardware: reduce_pi32 and sin_pi32_row below
-// give sin and cos within 2^-50.1 (tan, their quotient, 2^-49.0); unless the result lies within
-// 64 double ulps (2^-47 relative at least, over 8 times that) of a midpoint between two floats,
-// rounding it gives the correctly rounded float, which the double path gives too (correctly
-// rounded, then corrected from its list): the same bits, so constant evaluation keeps the
-// double path alone. |x| < 2^-12, |x| > medium_limit, NaN, infinities and the undecided results
-// (about one in 2^22) take the double path. Checked on every input, with and without FMA:
-// bench/math/exhaustive_float.sh.
+// give sin and cos within 2^-38.3 (tan, their quotient, 2^-37.3): fewer than 2^14.7 (2^15.7)
+// double ulps. Unless the result lies within 2^16 (tan: 2^17) double ulps of a midpoint between
+// two floats, rounding it gives the correctly rounded float, which the double path gives too
+// (correctly rounded, then corrected from its list): the same bits, so constant evaluation
+// keeps the double path alone. |x| < 2^-12, |x| > medium_limit, NaN, infinities and the
+// undecided results (about one in 2^12, tan 2^11) take the double path. Checked on every
+// input, with and without FMA: bench/math/exhaustive_float.sh.
+/// The rounding tests' windows (float_rounding_decided) of sin and cos, and of tan.
+inline constexpr std::uint32_t sin_cos_float_window = 1u << 16, tan_float_window = 1u << 17;
 
 /// The largest float <= v (v positive, within float's range), for the bound below.
 constexpr float float_below(double v) noexcept {
@@ -286,17 +288,17 @@ template <bool Fused>
 #undef CXFORM_DETAIL_M
 }
 
-/// sin(j pi/32 + y) for |y| <= 0x1.96p-5 from row j mod 64 of sin_pi32_poly (degree 7 in y,
-/// the row's Taylor polynomial with its degree-8 term economized), in Estrin's scheme: the row's
+/// sin(j pi/32 + y) for |y| <= 0x1.96p-5 from row j mod 64 of sin_pi32_poly (degree 5 in y,
+/// the row's Taylor polynomial with its degree-6 term economized), in Estrin's scheme: the row's
 /// coefficients enter the first level, so the table load overlaps the reduction. cos x is row
 /// k + 16 (x + pi/2 = (k + 16) pi/32 + y). Relative to R = sin(j pi/32 + y) (|R| >= sin(pi/32 -
 /// 0x1.96p-5) = 2^-4.36 but at j = 0, 32 mod 64, where R = +-sin y): the polynomial itself within
-/// 2^-52.98 (constants.hpp; 2^-53.2 at j = 0, 32); y's error e |y| moves R by |y| e <= 1.02 e
-/// |R|; the roundings of p01 = a0 + a1 y (within 2^-9.5 |R| of R), q1 = p01 + y^2 p23 and
-/// R = q1 + y^4 q2, 2^-53 (1 + 2^-9) |R| each, and separate, a1 y's (|a1 y| <= 1.02 |R|);
-/// y^2, y^4, p23, p45, p67, q2 and the other products below 2^-9 |R| times 2^-52. In all
-/// (1.014 + 1.72 + 3.02 + 0.02) 2^-53 = 2^-50.46 fused, (1.014 + 2.09 + 4.06 + 0.02) 2^-53 =
-/// 2^-50.16 separate; tan = sin / cos within twice that and the division's rounding: 2^-49.0.
+/// 2^-38.31 (constants.hpp); y's error e |y| moves R by |y| e <= 1.02 e |R|; the roundings of
+/// p01 = a0 + a1 y (within 2^-9.5 |R| of R), q = p01 + y^2 p23 and R = q + y^4 p45, 2^-53 (1 +
+/// 2^-9) |R| each, and separate, a1 y's (|a1 y| <= 1.02 |R|); y^2, y^4, p23, p45 and the other
+/// products below 2^-9 |R| times 2^-52. In all 2^-38.31 + (1.72 + 3.04) 2^-53 fused, + (2.09 +
+/// 4.07) 2^-53 separate: 2^-38.3 either way; tan = sin / cos within twice that and the
+/// division's rounding: 2^-37.3.
 template <bool Fused>
 [[gnu::always_inline]] inline double sin_pi32_row(double y, unsigned j) noexcept {
 #define CXFORM_DETAIL_M CXFORM_DETAIL_MUL_RUN_TIME
@@ -304,8 +306,8 @@ template <bool Fused>
     j &= 63u;
     const double y2 = CXFORM_DETAIL_M(y, y), y4 = CXFORM_DETAIL_M(y2, y2),
                  p01 = madd<Fused>(a[1][j], y, a[0][j]), p23 = madd<Fused>(a[3][j], y, a[2][j]),
-                 p45 = madd<Fused>(a[5][j], y, a[4][j]), p67 = madd<Fused>(a[7][j], y, a[6][j]);
-    return madd<Fused>(y4, madd<Fused>(y2, p67, p45), madd<Fused>(y2, p23, p01));
+                 p45 = madd<Fused>(a[5][j], y, a[4][j]);
+    return madd<Fused>(y4, p45, madd<Fused>(y2, p23, p01));
 #undef CXFORM_DETAIL_M
 }
 
@@ -339,7 +341,7 @@ template <bool Fused>
     if (float_in_double_range(x)) {
         const pi32_reduction r = reduce_pi32<Fused>(x);
         const double v = sin_pi32_row<Fused>(r.y, r.k);
-        if (float_rounding_decided(v)) return static_cast<float>(v);
+        if (float_rounding_decided<sin_cos_float_window>(v)) return static_cast<float>(v);
     }
     return sin_float_accurate(x);
 }
@@ -348,7 +350,7 @@ template <bool Fused>
     if (float_in_double_range(x)) {
         const pi32_reduction r = reduce_pi32<Fused>(x);
         const double v = sin_pi32_row<Fused>(r.y, r.k + 16u);
-        if (float_rounding_decided(v)) return static_cast<float>(v);
+        if (float_rounding_decided<sin_cos_float_window>(v)) return static_cast<float>(v);
     }
     return cos_float_accurate(x);
 }
@@ -357,7 +359,7 @@ template <bool Fused>
     if (float_in_double_range(x)) {
         const pi32_reduction r = reduce_pi32<Fused>(x);
         const double v = sin_pi32_row<Fused>(r.y, r.k) / sin_pi32_row<Fused>(r.y, r.k + 16u);
-        if (float_rounding_decided(v)) return static_cast<float>(v);
+        if (float_rounding_decided<tan_float_window>(v)) return static_cast<float>(v);
     }
     return tan_float_accurate(x);
 }
@@ -366,7 +368,8 @@ template <bool Fused>
     if (float_in_double_range(x)) {
         const pi32_reduction r = reduce_pi32<Fused>(x);
         const double s = sin_pi32_row<Fused>(r.y, r.k), c = sin_pi32_row<Fused>(r.y, r.k + 16u);
-        if (float_rounding_decided(s) && float_rounding_decided(c))
+        if (float_rounding_decided<sin_cos_float_window>(s) &&
+            float_rounding_decided<sin_cos_float_window>(c))
             return {static_cast<float>(s), static_cast<float>(c)};
     }
     return sincos_float_accurate(x);

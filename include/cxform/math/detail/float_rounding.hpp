@@ -56,13 +56,16 @@ constexpr float_split split_at_midpoint(double hi, double lo) noexcept {
     return {f, g, fd > m ? (hi - m) + lo : (m - hi) - lo};
 }
 
-/// True when v, within 16 double ulps of f(x), rounds to the same float as f(x) (the run-time
-/// fast paths of the float functions): its 29 bits below float precision are more than 64 from
-/// 2^28 (a midpoint). For results in the float normal range.
+/// True when v, within `Window` double ulps of f(x) (fewer, strictly), rounds to the same float
+/// as f(x) (the run-time fast paths of the float functions): its 29 bits below float precision
+/// are more than `Window` from 2^28 (a midpoint), so f(x) lies on the same side of it. For
+/// results in the float normal range; about 2 Window / 2^29 of the results are undecided.
+template <std::uint32_t Window = 64>
+    requires(Window >= 1 && Window <= (1u << 26))
 constexpr bool float_rounding_decided(double v) noexcept {
     // The 29 bits at the top of 32 (x86: one lea for the shift and the offset).
     const std::uint32_t low = static_cast<std::uint32_t>(__builtin_bit_cast(std::uint64_t, v)) << 3;
-    return low + 512u - 0x80000000u > 1024u;  // unsigned: |low - 2^31| > 8 * 64
+    return low + 8u * Window - 0x80000000u > 16u * Window;  // unsigned: |low - 2^31| > 8 Window
 }
 
 }  // namespace cxform::detail
