@@ -245,9 +245,9 @@ TEST_CASE("math: float fast paths, separate and fused, give the double path's fl
 #undef CXFORM_TEST_ROW
     CXFORM_TEST_FAST(atan, 64, atan_in, 0x1p-12f, 0x1p24f, atan_float_in_double<false>(x),
                      atan_float_in_double<true>(x));
-    CXFORM_TEST_FAST(asin, 64, asin_in, 0x1p-12f, inv_hi, asin_acos_float_in_double<false>(x, false),
+    CXFORM_TEST_FAST(asin, asin_acos_float_window, asin_in, 0x1p-12f, inv_hi, asin_acos_float_in_double<false>(x, false),
                      asin_acos_float_in_double<true>(x, false));
-    CXFORM_TEST_FAST(acos, 64, asin_in, 0x1p-12f, inv_hi, asin_acos_float_in_double<false>(x, true),
+    CXFORM_TEST_FAST(acos, asin_acos_float_window, asin_in, 0x1p-12f, inv_hi, asin_acos_float_in_double<false>(x, true),
                      asin_acos_float_in_double<true>(x, true));
 #undef CXFORM_TEST_FAST
     // sincos: both halves; atan2: each float of atan_in over 1 and over a random float.

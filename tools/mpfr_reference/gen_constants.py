@@ -253,7 +253,7 @@ def main():
     print("};")
     # The float fast path of asin and acos (inverse_trig.hpp, asin_series_in_double): a
     # polynomial P with z P(z) ~ asin(sqrt z) / sqrt z - 1 on [0, 1/4], the interpolant of
-    # g(z) = (asin(sqrt z) / sqrt z - 1) / z at 12 Chebyshev nodes, coefficients rounded to
+    # g(z) = (asin(sqrt z) / sqrt z - 1) / z at 9 Chebyshev nodes, coefficients rounded to
     # double; its error against g measured on 20001 points (g's error curve is smooth: the
     # interpolant's extrema lie between the nodes and the grid is 1000 times finer).
     with mpmath.workprec(300):
@@ -262,16 +262,16 @@ def main():
                 return mpmath.mpf(1) / 6
             r = mpmath.sqrt(z)
             return (mpmath.asin(r) / r - 1) / z
-        poly = mpmath.chebyfit(g, [0, mpmath.mpf(1) / 4], 12)  # highest degree first
+        poly = mpmath.chebyfit(g, [0, mpmath.mpf(1) / 4], 9)  # highest degree first
         coeffs = [round_bits(c, 53) for c in reversed(poly)]
         worst = max(abs(sum(val(c) * z ** i for i, c in enumerate(coeffs)) - g(z))
                     for z in (mpmath.mpf(j) / 80000 for j in range(20001)))
         bound = float(mpmath.log(worst, 2))
-    print("\n// c_0 + c_1 z + ... + c_11 z^11 within 2^%.1f of (asin(sqrt z) / sqrt z - 1) / z on" % bound)
-    print("// [0, 1/4]: the interpolant at 12 Chebyshev nodes, coefficients rounded to double (the error")
+    print("\n// c_0 + c_1 z + ... + c_8 z^8 within 2^%.2f of (asin(sqrt z) / sqrt z - 1) / z on" % bound)
+    print("// [0, 1/4]: the interpolant at 9 Chebyshev nodes, coefficients rounded to double (the error")
     print("// measured on 20001 points of the interval).")
-    print("inline constexpr double asin_float_poly[12] = {")
-    for i in range(0, 12, 3):
+    print("inline constexpr double asin_float_poly[9] = {")
+    for i in range(0, 9, 3):
         print("    " + ", ".join(lit(c, "") for c in coeffs[i:i + 3]) + ",")
     print("};")
     print("\n}  // namespace cxform::detail")

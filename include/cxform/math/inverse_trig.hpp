@@ -369,13 +369,17 @@ constexpr T acos_impl(T x) noexcept {
 }
 
 // float at run time where double arithmetic is in hardware, as for sin, cos and tan (trig.hpp):
-// plain double evaluations below give atan, asin and acos within 2^-49.5; unless the result lies
-// within 64 double ulps (2^-47 relative) of a float midpoint (float_rounding_decided), rounding
-// it is the correctly rounded float, which the double path gives too, so the bits are the same
+// plain double evaluations below give atan within 2^-49.5, asin and acos within 2^-40.9 (fewer
+// than 2^12.1 double ulps); unless the result lies within 64 double ulps (2^-47 relative; asin
+// and acos: 2^13, about one result in 2^15 then) of a float midpoint (float_rounding_decided),
+// rounding it is the correctly rounded float, which the double path gives too, so the bits are the same
 // and constant evaluation keeps the double path alone. Each is written once with madd<Fused>
 // (math/detail/fp.hpp): separate products and sums, or fused multiply-adds, each rounding
 // counted in the bounds below either way. Checked on every input, with and without FMA
 // (bench/math/exhaustive_float.sh).
+
+/// The rounding test's window (float_rounding_decided) of asin and acos.
+inline constexpr std::uint32_t asin_acos_float_window = 1u << 13;
 
 /// An estimate of 1/d for a float d in [2^-125, 2^125], within 1.5 2^-12 relative, in a few
 /// cycles: x86's rcpss (the bound of Intel's and AMD's manuals; the exact values may differ
@@ -441,27 +445,27 @@ template <bool Fused>
                               static_cast<double>(x));
 }
 
-/// z P(z), within 2^-53.9 of asin(sqrt z) / sqrt z - 1 for 0 <= z <= 1/4: P = asin_float_poly
-/// (constants.hpp, 2^-51.9 from its function, times z <= 1/4) in Estrin's scheme, whose
-/// roundings move the result by less than 2^-57 of asin(sqrt z) / sqrt z (P ~ 1/6, z P <= 0.05).
+/// z P(z), within 2^-41.97 of asin(sqrt z) / sqrt z - 1 for 0 <= z <= 1/4: P = asin_float_poly
+/// (constants.hpp, degree 8, 2^-39.98 from its function, times z <= 1/4) in Estrin's scheme,
+/// whose roundings move the result by less than 2^-57 of asin(sqrt z) / sqrt z (P ~ 1/6,
+/// z P <= 0.05).
 template <bool Fused>
 [[gnu::always_inline]] inline double asin_series_in_double(double z) noexcept {
 #define CXFORM_DETAIL_M CXFORM_DETAIL_MUL_RUN_TIME
     const double* c = asin_float_poly;
     const double z2 = CXFORM_DETAIL_M(z, z), z4 = CXFORM_DETAIL_M(z2, z2),
                  p0 = madd<Fused>(z2, madd<Fused>(z, c[3], c[2]), madd<Fused>(z, c[1], c[0])),
-                 p1 = madd<Fused>(z2, madd<Fused>(z, c[7], c[6]), madd<Fused>(z, c[5], c[4])),
-                 p2 = madd<Fused>(z2, madd<Fused>(z, c[11], c[10]), madd<Fused>(z, c[9], c[8]));
-    return CXFORM_DETAIL_M(z, madd<Fused>(CXFORM_DETAIL_M(z4, z4), p2, madd<Fused>(z4, p1, p0)));
+                 p1 = madd<Fused>(z2, madd<Fused>(z, c[7], c[6]), madd<Fused>(z, c[5], c[4]));
+    return CXFORM_DETAIL_M(z, madd<Fused>(z4, madd<Fused>(z4, c[8], p1), p0));
 #undef CXFORM_DETAIL_M
 }
 
-/// asin x (acos x, when `acos`) for a float 2^-12 <= |x| < 1 in double, within 2^-50.3, with no
-/// division: for |x| <= 1/2, w = asin |x| = |x| + |x| (z P(z)), z = x^2 (2^-52.5 relative: the
-/// sum, z's rounding and the series); above, z = (1 - |x|) / 2 (exact), s = sqrt z and w = asin
-/// s the same way (2^-51.8: s's rounding more), asin |x| = pi/2 - 2 w and acos x = 2 w or pi -
-/// 2 w (2 w <= pi/3 against a result >= pi/6: 2^-50.8, two roundings more); acos x = pi/2 -
-/// asin x below 1/2 (>= pi/3: 2^-51.7).
+/// asin x (acos x, when `acos`) for a float 2^-12 <= |x| < 1 in double, within 2^-40.9, with no
+/// division: for |x| <= 1/2, w = asin |x| = |x| + |x| (z P(z)), z = x^2 (2^-41.96 relative: the
+/// series, the sum and z's rounding); above, z = (1 - |x|) / 2 (exact), s = sqrt z and w =
+/// asin s the same way (s's rounding more), asin |x| = pi/2 - 2 w and acos x = 2 w or pi - 2 w
+/// (2 w <= pi/3 against a result >= pi/6: twice w's, 2^-40.95, two roundings more); acos x =
+/// pi/2 - asin x below 1/2 (>= pi/3: half w's).
 template <bool Fused>
 [[gnu::always_inline]] inline double asin_acos_float_in_double(double x, bool acos) noexcept {
     using C = trig_constants<double>;
@@ -538,7 +542,7 @@ template <bool Fused>
 [[gnu::always_inline]] inline float asin_float_fast(float x) noexcept {
     if (float_magnitude_within(x, 0x1p-12f, 0x1.fffffep-1f)) {
         const double v = asin_acos_float_in_double<Fused>(static_cast<double>(x), false);
-        if (float_rounding_decided(v)) return static_cast<float>(v);
+        if (float_rounding_decided<asin_acos_float_window>(v)) return static_cast<float>(v);
     }
     return asin_float_accurate(x);
 }
@@ -546,7 +550,7 @@ template <bool Fused>
 [[gnu::always_inline]] inline float acos_float_fast(float x) noexcept {
     if (float_magnitude_within(x, 0x1p-12f, 0x1.fffffep-1f)) {
         const double v = asin_acos_float_in_double<Fused>(static_cast<double>(x), true);
-        if (float_rounding_decided(v)) return static_cast<float>(v);
+        if (float_rounding_decided<asin_acos_float_window>(v)) return static_cast<float>(v);
     }
     return acos_float_accurate(x);
 }

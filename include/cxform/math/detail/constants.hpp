@@ -798,14 +798,13 @@ inline constexpr double sin_pi32_poly[6][64] = {
     },
 };
 
-// c_0 + c_1 z + ... + c_11 z^11 within 2^-51.9 of (asin(sqrt z) / sqrt z - 1) / z on
-// [0, 1/4]: the interpolant at 12 Chebyshev nodes, coefficients rounded to double (the error
+// c_0 + c_1 z + ... + c_8 z^8 within 2^-39.98 of (asin(sqrt z) / sqrt z - 1) / z on
+// [0, 1/4]: the interpolant at 9 Chebyshev nodes, coefficients rounded to double (the error
 // measured on 20001 points of the interval).
-inline constexpr double asin_float_poly[12] = {
-    0x1555555555554fp-55, 0x13333333336da5p-56, 0x16db6db684b6a1p-57,
-    0x1f1c71f95269afp-58, 0x16e8b2b3b10be4p-58, 0x11c593c7b1d958p-58,
-    0x1c87265d47ef49p-59, 0x18522ddffa6208p-59, 0x1ff5fc4d14c735p-60,
-    0x106b9d26d10838p-58, -0x1603991d6060e0p-59, 0x1cd864394d2ff2p-58,
+inline constexpr double asin_float_poly[9] = {
+    0x1555555555ba9ep-55, 0x1333333133277ep-56, 0x16db6f5e9d0b98p-57,
+    0x1f1beb9c867b18p-58, 0x16f347e4a44c5dp-58, 0x114eefea06d8d9p-58,
+    0x1144d1f0d0554dp-58, 0x117d722d86d4bep-62, 0x1d06eddee004bep-58,
 };
 
 }  // namespace cxform::detail
