@@ -566,6 +566,7 @@ template <bool Fused>
     return atan2_float(y, x);
 }
 
+/// The fast paths as the build compiles them, as sin_float_default (trig.hpp).
 CXFORM_DETAIL_DEFAULT_CLONE float atan_float_default(float x) noexcept {
     return atan_float_fast<CXFORM_DETAIL_FAST_FMA>(x);
 }

@@ -375,6 +375,9 @@ template <bool Fused>
     return sincos_float_accurate(x);
 }
 
+/// The fast paths as the build compiles them (separate products unless the build has FMA):
+/// out of line where each call chooses between them and the FMA clones below
+/// (CXFORM_DETAIL_DEFAULT_CLONE, math/detail/fp.hpp), inline elsewhere.
 CXFORM_DETAIL_DEFAULT_CLONE float sin_float_default(float x) noexcept {
     return sin_float_fast<CXFORM_DETAIL_FAST_FMA>(x);
 }
