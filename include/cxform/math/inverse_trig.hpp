@@ -369,14 +369,14 @@ constexpr T acos_impl(T x) noexcept {
 }
 
 // float at run time where double arithmetic is in hardware, as for sin, cos and tan (trig.hpp):
-// plain double evaluations below give atan within 2^-49.5, asin and acos within 2^-40.9 (fewer
-// than 2^12.1 double ulps); unless the result lies within 64 double ulps (2^-47 relative; asin
-// and acos: 2^13, about one result in 2^15 then) of a float midpoint (float_rounding_decided),
-// rounding it is the correctly rounded float, which the double path gives too, so the bits are the same
-// and constant evaluation keeps the double path alone. Each is written once with madd<Fused>
-// (math/detail/fp.hpp): separate products and sums, or fused multiply-adds, each rounding
-// counted in the bounds below either way. Checked on every input, with and without FMA
-// (bench/math/exhaustive_float.sh).
+// plain double evaluations below give atan and atan2 within 2^-50.1, asin and acos within
+// 2^-40.9 (fewer than 2^12.1 double ulps); unless the result lies within 64 double ulps (2^-47
+// relative; asin and acos: 2^13, about one result in 2^15 then) of a float midpoint
+// (float_rounding_decided), rounding it is the correctly rounded float, which the double path
+// gives too, so the bits are the same and constant evaluation keeps the double path alone.
+// Each is written once with madd<Fused> (math/detail/fp.hpp): separate products and sums, or
+// fused multiply-adds, each rounding counted in the bounds below either way. Checked on every
+// input, with and without FMA (bench/math/exhaustive_float.sh).
 
 /// The rounding test's window (float_rounding_decided) of asin and acos.
 inline constexpr std::uint32_t asin_acos_float_window = 1u << 13;
